@@ -1,0 +1,2 @@
+// Placeholder until the OpenSubdiv refiner wrapper lands.
+namespace hamstrip::subdiv {}

@@ -1,0 +1,16 @@
+# The hamstrip command-line tool. File I/O (OpenMesh) lives here and only here.
+find_package(OpenMesh REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+# tools_io: readers and writers shared by the CLI and the tests.
+file(GLOB HAMSTRIP_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+add_library(hamstrip_io STATIC ${HAMSTRIP_IO_SOURCES})
+target_include_directories(hamstrip_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hamstrip_io PUBLIC hamstrip::core PRIVATE OpenMeshCore)
+hamstrip_warnings(hamstrip_io)
+
+file(GLOB HAMSTRIP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(hamstrip ${HAMSTRIP_CLI_SOURCES})
+target_link_libraries(hamstrip PRIVATE hamstrip_io hamstrip::core hamstrip::subdiv CLI11::CLI11 nlohmann_json::nlohmann_json)
+hamstrip_warnings(hamstrip)
+install(TARGETS hamstrip)
