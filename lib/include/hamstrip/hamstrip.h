@@ -41,6 +41,7 @@ enum class Status : uint8_t
     degenerate_face,    // face repeats a vertex
     non_manifold_edge,  // an edge is shared by three or more faces
     boundary_edge,      // an edge belongs to a single face
+    non_manifold_vertex, // a vertex whose faces form two or more fans (bow-tie)
     disconnected,       // more than one connected component (dual graph)
     too_large,          // counts exceed the 32-bit index range
 };
@@ -83,7 +84,8 @@ struct QuadMesh
 
 // Builds connectivity from a polygon list: face_sizes[i] corners per face, indices concatenated.
 // Checks, in this order, and reports the first failure: empty, too_large, not_quad,
-// index_out_of_range, degenerate_face, non_manifold_edge, boundary_edge, disconnected.
+// index_out_of_range, degenerate_face (face order), non_manifold_edge, boundary_edge,
+// non_manifold_vertex, disconnected.
 // O(V + F) time and memory (a counting sort of edges by their lower vertex).
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
                            std::span<const uint32_t> indices, QuadMesh& out);

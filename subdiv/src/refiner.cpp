@@ -1,2 +1,0 @@
-// Placeholder until the OpenSubdiv refiner wrapper lands.
-namespace hamstrip::subdiv {}
