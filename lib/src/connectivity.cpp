@@ -140,56 +140,107 @@ Diagnostic check_faces(uint32_t num_vertices, std::span<const uint32_t> face_siz
     return {};
 }
 
-// Halfedge h of a polygon list, described by its endpoints. `next[h]` is the next halfedge of
-// the same face, so the polygon and quad cases share the matching code below.
-struct HalfedgeTable
+// Halfedge navigation for the two layouts that share the topology checks below: quads use
+// pure arithmetic (h = 4f+k), general polygons use offset arrays. The checks are templates
+// over these so the quad path, the hot one, touches no table it does not need.
+struct QuadLayout
 {
-    std::vector<uint32_t> from, to;
-    std::vector<uint32_t> face; // face of each halfedge
+    const uint32_t* c;
+    uint32_t nf;
+    uint32_t num_faces() const { return nf; }
+    uint32_t num_halfedges() const { return 4 * nf; }
+    uint32_t from(uint32_t h) const { return c[h]; }
+    uint32_t next(uint32_t h) const { return (h & ~3u) | ((h + 1) & 3u); }
+    uint32_t prev(uint32_t h) const { return (h & ~3u) | ((h + 3) & 3u); }
+    uint32_t to(uint32_t h) const { return c[next(h)]; }
+    uint32_t face(uint32_t h) const { return h >> 2; }
+    uint32_t begin(uint32_t f) const { return 4 * f; }
+    uint32_t end(uint32_t f) const { return 4 * f + 4; }
 };
 
-// Matches halfedges into edges by a counting sort on the lower endpoint, then on the higher
-// endpoint within each (valence-sized) bucket. O(V + H) except for sorting large buckets.
-// Fills twin (invalid_index for a boundary halfedge) and reports the first non-manifold edge.
-Diagnostic match_edges(uint32_t num_vertices, const std::vector<uint32_t>& from,
-                       const std::vector<uint32_t>& to, const std::vector<uint32_t>& face_of,
-                       std::vector<uint32_t>& twin)
+struct PolyLayout
 {
-    const size_t nh = from.size();
-    std::vector<uint32_t> start(size_t(num_vertices) + 1, 0);
-    for (size_t h = 0; h < nh; ++h)
-        ++start[std::min(from[h], to[h]) + 1];
-    std::partial_sum(start.begin(), start.end(), start.begin());
+    const uint32_t* c;
+    std::vector<uint32_t> first; // F+1 offsets
+    std::vector<uint32_t> face_of;
+    uint32_t num_faces() const { return uint32_t(first.size() - 1); }
+    uint32_t num_halfedges() const { return first.back(); }
+    uint32_t from(uint32_t h) const { return c[h]; }
+    uint32_t next(uint32_t h) const { return h + 1 == first[face_of[h] + 1] ? first[face_of[h]] : h + 1; }
+    uint32_t prev(uint32_t h) const { return h == first[face_of[h]] ? first[face_of[h] + 1] - 1 : h - 1; }
+    uint32_t to(uint32_t h) const { return c[next(h)]; }
+    uint32_t face(uint32_t h) const { return face_of[h]; }
+    uint32_t begin(uint32_t f) const { return first[f]; }
+    uint32_t end(uint32_t f) const { return first[f + 1]; }
+};
 
-    // (higher endpoint, halfedge) pairs, bucketed by the lower endpoint.
-    std::vector<uint64_t> sorted(nh);
+// Sorts a small run of (other endpoint, halfedge) keys; buckets hold about half a vertex's
+// valence times two, so insertion sort wins except at poles.
+void sort_bucket(uint64_t* b, uint64_t* e)
+{
+    if (e - b > 32)
     {
-        std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-        for (size_t h = 0; h < nh; ++h)
-        {
-            const uint32_t lo = std::min(from[h], to[h]), hi = std::max(from[h], to[h]);
-            sorted[fill[lo]++] = (uint64_t(hi) << 32) | uint64_t(h);
-        }
+        std::sort(b, e);
+        return;
     }
+    for (uint64_t* i = b + 1; i < e; ++i)
+    {
+        const uint64_t x = *i;
+        uint64_t* j = i;
+        for (; j > b && *(j - 1) > x; --j)
+            *j = *(j - 1);
+        *j = x;
+    }
+}
+
+// Matches halfedges into edges by a counting sort on the lower endpoint, then on the other
+// endpoint within each bucket. O(V + H) except for sorting large buckets. Fills twin
+// (invalid_index for a boundary halfedge) and reports the first non-manifold or boundary edge,
+// "first" meaning the one with the lowest halfedge.
+template <class Layout>
+Diagnostic match_edges(uint32_t num_vertices, const Layout& m, std::vector<uint32_t>& twin)
+{
+    const uint32_t nh = m.num_halfedges();
+    std::vector<uint32_t> start(size_t(num_vertices) + 1, 0);
+    for (uint32_t h = 0; h < nh; ++h)
+        ++start[std::min(m.from(h), m.to(h)) + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    // Scatter in reverse so each bucket ends up in increasing halfedge order, decrementing the
+    // bucket ends: afterwards start[v] is again the beginning of bucket v.
+    std::vector<uint32_t> sorted(nh);
+    {
+        std::vector<uint32_t>& end = start; // start[v+1] is bucket v's end until decremented
+        for (uint32_t h = nh; h-- > 0;)
+            sorted[--end[std::min(m.from(h), m.to(h)) + 1] + 0] = h;
+    }
+    // After the reverse scatter, start[v+1] holds bucket v's beginning; shift back by one.
+    std::rotate(start.begin(), start.begin() + 1, start.end());
+    start[num_vertices] = nh;
 
     twin.assign(nh, invalid_index);
     uint32_t worst_h = invalid_index; // lowest halfedge on a non-manifold edge
+    std::vector<uint64_t> keys;
     for (uint32_t v = 0; v < num_vertices; ++v)
     {
-        uint64_t* b = sorted.data() + start[v];
-        uint64_t* e = sorted.data() + start[v + 1];
-        // Halfedges were inserted in increasing order, so sorting by the whole key keeps that
-        // order within a group: the first entry of each group is its lowest halfedge.
-        std::sort(b, e);
-        for (uint64_t* g = b; g != e;)
+        const uint32_t b = start[v], e = start[v + 1];
+        if (b == e) continue;
+        keys.resize(e - b);
+        for (uint32_t i = b; i < e; ++i)
         {
-            uint64_t* ge = g + 1;
-            while (ge != e && (*ge >> 32) == (*g >> 32))
+            const uint32_t h = sorted[i];
+            const uint32_t other = m.from(h) ^ m.to(h) ^ v;
+            keys[i - b] = (uint64_t(other) << 32) | h;
+        }
+        sort_bucket(keys.data(), keys.data() + keys.size());
+        for (size_t g = 0; g < keys.size();)
+        {
+            size_t ge = g + 1;
+            while (ge < keys.size() && (keys[ge] >> 32) == (keys[g] >> 32))
                 ++ge;
-            const uint32_t h0 = uint32_t(*g);
+            const uint32_t h0 = uint32_t(keys[g]);
             if (ge - g == 2)
             {
-                const uint32_t h1 = uint32_t(g[1]);
+                const uint32_t h1 = uint32_t(keys[g + 1]);
                 twin[h0] = h1;
                 twin[h1] = h0;
             }
@@ -201,97 +252,54 @@ Diagnostic match_edges(uint32_t num_vertices, const std::vector<uint32_t>& from,
     if (worst_h != invalid_index)
     {
         Diagnostic d = make(Status::non_manifold_edge);
-        d.edge_v0 = std::min(from[worst_h], to[worst_h]);
-        d.edge_v1 = std::max(from[worst_h], to[worst_h]);
-        const uint32_t lo = d.edge_v0;
-        for (uint32_t i = start[lo]; i < start[lo + 1]; ++i)
-            if ((sorted[i] >> 32) == d.edge_v1)
-            {
-                ++d.value;
-                if (d.faces.size() < 8) d.faces.push_back(face_of[uint32_t(sorted[i])]);
-            }
+        d.edge_v0 = std::min(m.from(worst_h), m.to(worst_h));
+        d.edge_v1 = std::max(m.from(worst_h), m.to(worst_h));
+        for (uint32_t i = start[d.edge_v0]; i < start[d.edge_v0 + 1]; ++i)
+        {
+            const uint32_t h = sorted[i];
+            if (std::max(m.from(h), m.to(h)) != d.edge_v1) continue;
+            ++d.value;
+            if (d.faces.size() < 8) d.faces.push_back(m.face(h));
+        }
+        std::sort(d.faces.begin(), d.faces.end());
         d.face = d.faces.front();
         return d;
     }
-    for (size_t h = 0; h < nh; ++h)
+    for (uint32_t h = 0; h < nh; ++h)
         if (twin[h] == invalid_index)
         {
             Diagnostic d = make(Status::boundary_edge);
-            d.face = face_of[h];
-            d.edge_v0 = std::min(from[h], to[h]);
-            d.edge_v1 = std::max(from[h], to[h]);
+            d.face = m.face(h);
+            d.edge_v0 = std::min(m.from(h), m.to(h));
+            d.edge_v1 = std::max(m.from(h), m.to(h));
             return d;
         }
     return {};
 }
 
-// Connected components of the dual graph by BFS over twins. Returns the count and the lowest
-// face outside face 0's component.
-uint32_t count_face_components(uint32_t num_faces, const std::vector<uint32_t>& face_first,
-                               const std::vector<uint32_t>& face_of, const std::vector<uint32_t>& twin,
-                               uint32_t& first_other)
-{
-    std::vector<uint8_t> seen(num_faces, 0);
-    std::vector<uint32_t> stack;
-    uint32_t components = 0;
-    first_other = invalid_index;
-    for (uint32_t root = 0; root < num_faces; ++root)
-    {
-        if (seen[root]) continue;
-        if (++components == 2) first_other = root;
-        seen[root] = 1;
-        stack.push_back(root);
-        while (!stack.empty())
-        {
-            const uint32_t f = stack.back();
-            stack.pop_back();
-            for (uint32_t h = face_first[f]; h < face_first[f + 1]; ++h)
-            {
-                const uint32_t t = twin[h];
-                if (t == invalid_index) continue;
-                const uint32_t g = face_of[t];
-                if (!seen[g])
-                {
-                    seen[g] = 1;
-                    stack.push_back(g);
-                }
-            }
-        }
-    }
-    return components;
-}
-
 // Bow-tie check: the corners around each vertex, linked across edges, must form one fan.
-// Works for any polygon sizes and either twin direction.
-Diagnostic check_vertex_fans(uint32_t num_vertices, const std::vector<uint32_t>& face_first,
-                             const std::vector<uint32_t>& from, const std::vector<uint32_t>& face_of,
-                             const std::vector<uint32_t>& twin)
+// Works for either twin direction.
+template <class Layout>
+Diagnostic check_vertex_fans(uint32_t num_vertices, const Layout& m, const std::vector<uint32_t>& twin)
 {
-    const size_t nh = from.size();
-    std::vector<uint32_t> corners_at(num_vertices, 0), fans(num_vertices, 0);
-    for (size_t h = 0; h < nh; ++h)
-        ++corners_at[from[h]];
-    // Corner c is the corner at from[c]; its two halfedges are c (outgoing) and prev(c).
-    auto prev = [&](uint32_t h) { return h == face_first[face_of[h]] ? face_first[face_of[h] + 1] - 1 : h - 1; };
-    auto next = [&](uint32_t h) { return h + 1 == face_first[face_of[h] + 1] ? face_first[face_of[h]] : h + 1; };
-    std::vector<uint8_t> seen(nh, 0);
+    const uint32_t nh = m.num_halfedges();
+    std::vector<uint8_t> fans(num_vertices, 0), seen(nh, 0);
     for (uint32_t c0 = 0; c0 < nh; ++c0)
     {
         if (seen[c0]) continue;
-        const uint32_t v = from[c0];
-        ++fans[v];
-        // Walk around v: leave corner c through halfedge `out` (one of its two), cross to the
-        // twin, and find the corner at v on the other side.
+        // Corner c is the corner at from(c); its two halfedges there are c and prev(c).
+        const uint32_t v = m.from(c0);
+        if (fans[v] < 255) ++fans[v];
+        // Leave a corner through one of its halfedges, cross to the twin, and find the corner
+        // at v on the other side; then leave that corner through its other halfedge.
         uint32_t c = c0, out = c0;
         while (!seen[c])
         {
             seen[c] = 1;
             const uint32_t t = twin[out];
-            // The twin touches v at its start or at its end; the corner at v is t or next(t).
-            const uint32_t cn = from[t] == v ? t : next(t);
-            // Leave the new corner through its other halfedge at v.
-            out = (cn == t) ? prev(cn) : cn;
-            c = cn;
+            const bool starts_at_v = m.from(t) == v;
+            c = starts_at_v ? t : m.next(t);
+            out = starts_at_v ? m.prev(t) : c;
         }
     }
     for (uint32_t v = 0; v < num_vertices; ++v)
@@ -305,40 +313,50 @@ Diagnostic check_vertex_fans(uint32_t num_vertices, const std::vector<uint32_t>&
     return {};
 }
 
-Diagnostic check_topology(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
-                          std::span<const uint32_t> indices, std::vector<uint32_t>& twin_out,
-                          std::vector<uint32_t>* face_of_out)
+// Connected components of the dual graph by BFS over twins.
+template <class Layout>
+Diagnostic check_connected(const Layout& m, const std::vector<uint32_t>& twin)
 {
-    const uint32_t nf = uint32_t(face_sizes.size());
-    const size_t nh = indices.size();
-    std::vector<uint32_t> face_first(size_t(nf) + 1, 0), from(nh), to(nh), face_of(nh);
-    for (uint32_t f = 0; f < nf; ++f)
-        face_first[f + 1] = face_first[f] + face_sizes[f];
-    for (uint32_t f = 0; f < nf; ++f)
+    const uint32_t nf = m.num_faces();
+    std::vector<uint8_t> seen(nf, 0);
+    std::vector<uint32_t> queue;
+    queue.reserve(nf);
+    uint32_t components = 0, first_other = invalid_index;
+    for (uint32_t root = 0; root < nf; ++root)
     {
-        const uint32_t b = face_first[f], n = face_sizes[f];
-        for (uint32_t k = 0; k < n; ++k)
+        if (seen[root]) continue;
+        if (++components == 2) first_other = root;
+        seen[root] = 1;
+        queue.assign(1, root);
+        for (size_t qi = 0; qi < queue.size(); ++qi)
         {
-            from[b + k] = indices[b + k];
-            to[b + k] = indices[b + (k + 1) % n];
-            face_of[b + k] = f;
+            const uint32_t f = queue[qi];
+            for (uint32_t h = m.begin(f); h < m.end(f); ++h)
+            {
+                const uint32_t g = m.face(twin[h]);
+                if (!seen[g])
+                {
+                    seen[g] = 1;
+                    queue.push_back(g);
+                }
+            }
         }
     }
-    Diagnostic d = match_edges(num_vertices, from, to, face_of, twin_out);
+    if (components < 2) return {};
+    Diagnostic d = make(Status::disconnected);
+    d.value = components;
+    d.face = first_other;
+    return d;
+}
+
+template <class Layout>
+Diagnostic check_topology(uint32_t num_vertices, const Layout& m, std::vector<uint32_t>& twin)
+{
+    Diagnostic d = match_edges(num_vertices, m, twin);
     if (!d.ok()) return d;
-    d = check_vertex_fans(num_vertices, face_first, from, face_of, twin_out);
+    d = check_vertex_fans(num_vertices, m, twin);
     if (!d.ok()) return d;
-    uint32_t other = invalid_index;
-    const uint32_t comps = count_face_components(nf, face_first, face_of, twin_out, other);
-    if (comps > 1)
-    {
-        d = make(Status::disconnected);
-        d.value = comps;
-        d.face = other;
-        return d;
-    }
-    if (face_of_out) *face_of_out = std::move(face_of);
-    return {};
+    return check_connected(m, twin);
 }
 
 } // namespace
@@ -348,24 +366,32 @@ Diagnostic validate_polygon_mesh(uint32_t num_vertices, std::span<const uint32_t
 {
     Diagnostic d = check_faces(num_vertices, face_sizes, indices, false);
     if (!d.ok()) return d;
+    PolyLayout m{indices.data(), std::vector<uint32_t>(face_sizes.size() + 1, 0), {}};
+    m.face_of.resize(indices.size());
+    for (size_t f = 0; f < face_sizes.size(); ++f)
+    {
+        m.first[f + 1] = m.first[f] + face_sizes[f];
+        std::fill(m.face_of.begin() + m.first[f], m.face_of.begin() + m.first[f + 1], uint32_t(f));
+    }
     std::vector<uint32_t> twin;
-    return check_topology(num_vertices, face_sizes, indices, twin, nullptr);
+    return check_topology(num_vertices, m, twin);
 }
 
-Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
-                           std::span<const uint32_t> indices, QuadMesh& out)
+namespace
 {
-    Diagnostic d = check_faces(num_vertices, face_sizes, indices, true);
-    if (!d.ok()) return d;
-    std::vector<uint32_t> twin;
-    d = check_topology(num_vertices, face_sizes, indices, twin, nullptr);
-    if (!d.ok()) return d;
 
+// Validates an all-quad index array and, if it is good, moves it into `out` with its
+// halfedge tables.
+Diagnostic build_from_quads(uint32_t num_vertices, std::vector<uint32_t>&& quads, QuadMesh& out)
+{
+    std::vector<uint32_t> twin;
+    Diagnostic d = check_topology(num_vertices, QuadLayout{quads.data(), uint32_t(quads.size() / 4)}, twin);
+    if (!d.ok()) return d;
     out.num_vertices = num_vertices;
-    out.corners.assign(indices.begin(), indices.end());
+    out.corners = std::move(quads);
     out.twin = std::move(twin);
     const uint32_t nh = out.num_halfedges();
-    out.edge.assign(nh, invalid_index);
+    out.edge.resize(nh);
     out.edge_halfedge.clear();
     out.edge_halfedge.reserve(nh / 2);
     // Edges are numbered in halfedge order, so the union-find of the split walks memory
@@ -379,17 +405,39 @@ Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> face
     return {};
 }
 
+Diagnostic check_quad_array(uint32_t num_vertices, size_t n)
+{
+    if (n % 4 == 0) return {};
+    Diagnostic d = make(Status::not_quad);
+    d.face = uint32_t(n / 4);
+    d.value = uint32_t(n % 4);
+    (void)num_vertices;
+    return d;
+}
+
+} // namespace
+
+Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
+                           std::span<const uint32_t> indices, QuadMesh& out)
+{
+    Diagnostic d = check_faces(num_vertices, face_sizes, indices, true);
+    if (!d.ok()) return d;
+    return build_from_quads(num_vertices, std::vector<uint32_t>(indices.begin(), indices.end()), out);
+}
+
+Diagnostic build_quad_mesh(uint32_t num_vertices, std::vector<uint32_t>&& quads, QuadMesh& out)
+{
+    Diagnostic d = check_quad_array(num_vertices, quads.size());
+    if (!d.ok()) return d;
+    const std::vector<uint32_t> sizes(quads.size() / 4, 4);
+    d = check_faces(num_vertices, sizes, quads, true);
+    if (!d.ok()) return d;
+    return build_from_quads(num_vertices, std::move(quads), out);
+}
+
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> quads, QuadMesh& out)
 {
-    if (quads.size() % 4 != 0)
-    {
-        Diagnostic d = make(Status::not_quad);
-        d.face = uint32_t(quads.size() / 4);
-        d.value = uint32_t(quads.size() % 4);
-        return d;
-    }
-    std::vector<uint32_t> sizes(quads.size() / 4, 4);
-    return build_quad_mesh(num_vertices, sizes, quads, out);
+    return build_quad_mesh(num_vertices, std::vector<uint32_t>(quads.begin(), quads.end()), out);
 }
 
 } // namespace hamstrip

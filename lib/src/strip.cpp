@@ -35,10 +35,16 @@ bool extract_strip(const QuadMesh& mesh, std::span<const uint8_t> bits, Strip& o
 
     out.num_vertices = mesh.num_vertices;
     out.closed = true;
-    out.triangle_ids.resize(nt);
-    out.triangles.resize(size_t(3) * nt);
-    out.generalized.resize(size_t(nt) + 2);
-    out.swaps.resize(nt - 1);
+    // reserve + push_back rather than resize: each output page is written once, not zeroed
+    // first, which matters at millions of triangles.
+    out.triangle_ids.clear();
+    out.triangle_ids.reserve(nt);
+    out.triangles.clear();
+    out.triangles.reserve(size_t(3) * nt);
+    out.generalized.clear();
+    out.generalized.reserve(size_t(nt) + 2);
+    out.swaps.clear();
+    out.swaps.reserve(nt - 1);
     out.gl.clear();
     out.gl.reserve(size_t(nt) + 2 + nt / 2);
 
@@ -52,8 +58,8 @@ bool extract_strip(const QuadMesh& mesh, std::span<const uint8_t> bits, Strip& o
     const uint32_t b0 = bits[0] & 1u;
     const uint32_t h_start = b0;
     uint32_t a = corners[h_start], b = corners[(h_start + 1) & 3u];
-    out.generalized[0] = a;
-    out.generalized[1] = b;
+    out.generalized.push_back(a);
+    out.generalized.push_back(b);
     out.gl.push_back(a);
     out.gl.push_back(b);
 
@@ -66,22 +72,20 @@ bool extract_strip(const QuadMesh& mesh, std::span<const uint8_t> bits, Strip& o
         const uint32_t* c = corners + 4 * f;
         const uint32_t base = bf + 2 * tri; // first corner of this triangle in quad winding
         const uint32_t v0 = c[base & 3u], v1 = c[(base + 1) & 3u], v2 = c[(base + 2) & 3u];
-        out.triangle_ids[t] = 2 * f + tri;
-        out.triangles[3 * size_t(t) + 0] = v0;
-        out.triangles[3 * size_t(t) + 1] = v1;
-        out.triangles[3 * size_t(t) + 2] = v2;
+        out.triangle_ids.push_back(2 * f + tri);
+        out.triangles.insert(out.triangles.end(), {v0, v1, v2});
 
         // Triangle (v0,v1,v2) has original edges v0v1 (slot even) and v1v2 (slot odd): the
         // apex is v1, the new vertex is the one not on the entry edge.
         const uint32_t apex = v1;
         const uint32_t cvert = (l & 1u) ? v0 : v2;
-        out.generalized[size_t(t) + 2] = cvert;
+        out.generalized.push_back(cvert);
         const uint32_t exit_h = 4 * f + ((((l ^ 1u) + bf)) & 3u);
         if (t + 1 < nt)
         {
             // The window (a,b) is the entry edge; it becomes (apex, c). Keeping a is a swap.
             const uint8_t s = apex == a ? 1 : 0;
-            out.swaps[t] = s;
+            out.swaps.push_back(s);
             if (s) out.gl.push_back(a); // ...a,b,a,c: one degenerate, then (b,a,c)
             out.gl.push_back(cvert);
             a = apex;

@@ -95,7 +95,8 @@ Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> face
 Diagnostic validate_polygon_mesh(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
                                  std::span<const uint32_t> indices);
 
-// Convenience for all-quad input: indices.size() must be a multiple of 4.
+// All-quad input (4 indices per face); takes the array over instead of copying it.
+Diagnostic build_quad_mesh(uint32_t num_vertices, std::vector<uint32_t>&& quads, QuadMesh& out);
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> quads, QuadMesh& out);
 
 // Topological facts about a validated mesh (topology_report.cpp).
