@@ -146,6 +146,10 @@ uint32_t count_cycles(const QuadMesh& mesh, std::span<const uint8_t> bits);
 SplitStats hamiltonian_split(const QuadMesh& mesh, std::vector<uint8_t>& bits,
                              std::span<const uint32_t> flip_candidates = {});
 
+// Random diagonal bits (paper, sec. 7.1, the third strategy): bit f is a hash of (seed, f), so
+// the result is reproducible on every platform and independent of the face visiting order.
+std::vector<uint8_t> random_diagonals(uint32_t num_faces, uint64_t seed);
+
 // ---------------------------------------------------------------------------------------------
 // Strip extraction (strip.cpp)
 // ---------------------------------------------------------------------------------------------

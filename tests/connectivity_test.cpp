@@ -1,0 +1,174 @@
+// Mesh construction: a negative test for every validation status, and the topology report
+// (orientation, Euler characteristic, genus, 2-colourability) on meshes whose answers are known.
+#include "test_support.h"
+
+using namespace hamstrip;
+
+namespace
+{
+
+Diagnostic build(uint32_t nv, std::vector<uint32_t> sizes, std::vector<uint32_t> idx)
+{
+    QuadMesh m;
+    return build_quad_mesh(nv, sizes, idx, m);
+}
+
+// The cube: 8 vertices, 6 outward quads.
+const std::vector<uint32_t> cube_quads = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4, 1, 2, 6, 5, 2, 3, 7, 6, 3, 0, 4, 7};
+
+} // namespace
+
+TEST_CASE("build_quad_mesh: the cube is valid", "[connectivity]")
+{
+    QuadMesh m;
+    const Diagnostic d = build_quad_mesh(8, cube_quads, m);
+    REQUIRE(d.ok());
+    CHECK(m.num_faces() == 6);
+    CHECK(m.num_edges() == 12);
+    for (uint32_t h = 0; h < m.num_halfedges(); ++h)
+    {
+        CHECK(m.twin[m.twin[h]] == h);
+        CHECK(m.twin[h] != h);
+        CHECK(m.from(m.twin[h]) == m.to(h)); // consistently oriented
+        CHECK(m.edge[h] == m.edge[m.twin[h]]);
+    }
+}
+
+TEST_CASE("build_quad_mesh: empty", "[connectivity]")
+{
+    CHECK(build(0, {}, {}).status == Status::empty);
+}
+
+TEST_CASE("build_quad_mesh: not a quad names the face and its size", "[connectivity]")
+{
+    std::vector<uint32_t> sizes(6, 4), idx = cube_quads;
+    sizes[3] = 3;
+    idx.erase(idx.begin() + 15);
+    const Diagnostic d = build(8, sizes, idx);
+    CHECK(d.status == Status::not_quad);
+    CHECK(d.face == 3);
+    CHECK(d.value == 3);
+    CHECK(d.message().find("face 3") != std::string::npos);
+}
+
+TEST_CASE("build_quad_mesh: index out of range", "[connectivity]")
+{
+    std::vector<uint32_t> idx = cube_quads;
+    idx[9] = 8;
+    const Diagnostic d = build(8, std::vector<uint32_t>(6, 4), idx);
+    CHECK(d.status == Status::index_out_of_range);
+    CHECK(d.face == 2);
+    CHECK(d.vertex == 8);
+}
+
+TEST_CASE("build_quad_mesh: degenerate face", "[connectivity]")
+{
+    std::vector<uint32_t> idx = cube_quads;
+    idx[6] = idx[4]; // face 1 becomes (4,5,4,7)
+    const Diagnostic d = build(8, std::vector<uint32_t>(6, 4), idx);
+    CHECK(d.status == Status::degenerate_face);
+    CHECK(d.face == 1);
+    CHECK(d.vertex == 4);
+}
+
+TEST_CASE("build_quad_mesh: non-manifold (fin) edge names the edge and its faces", "[connectivity]")
+{
+    // The cube plus a fin quad on edge (0,1).
+    std::vector<uint32_t> idx = cube_quads;
+    idx.insert(idx.end(), {0, 1, 8, 9});
+    const Diagnostic d = build(10, std::vector<uint32_t>(7, 4), idx);
+    CHECK(d.status == Status::non_manifold_edge);
+    CHECK(d.edge_v0 == 0);
+    CHECK(d.edge_v1 == 1);
+    CHECK(d.value == 3);
+    CHECK(d.faces == std::vector<uint32_t>{0, 2, 6});
+    CHECK(d.message() == "non-manifold edge (0,1) shared by 3 faces (0, 2, 6)");
+}
+
+TEST_CASE("build_quad_mesh: boundary edge", "[connectivity]")
+{
+    std::vector<uint32_t> idx(cube_quads.begin(), cube_quads.end() - 4); // an open box
+    const Diagnostic d = build(8, std::vector<uint32_t>(5, 4), idx);
+    CHECK(d.status == Status::boundary_edge);
+    CHECK(d.face != invalid_index);
+}
+
+TEST_CASE("build_quad_mesh: bow-tie vertex", "[connectivity]")
+{
+    // Two cubes sharing only vertex 0: every edge has two faces, but vertex 0 has two fans.
+    std::vector<uint32_t> idx = cube_quads;
+    for (uint32_t v : cube_quads)
+        idx.push_back(v == 0 ? 0 : v + 7);
+    const Diagnostic d = build(15, std::vector<uint32_t>(12, 4), idx);
+    CHECK(d.status == Status::non_manifold_vertex);
+    CHECK(d.vertex == 0);
+    CHECK(d.value == 2);
+}
+
+TEST_CASE("build_quad_mesh: two components", "[connectivity]")
+{
+    std::vector<uint32_t> idx = cube_quads;
+    for (uint32_t v : cube_quads)
+        idx.push_back(v + 8);
+    const Diagnostic d = build(16, std::vector<uint32_t>(12, 4), idx);
+    CHECK(d.status == Status::disconnected);
+    CHECK(d.value == 2);
+    CHECK(d.face == 6);
+}
+
+TEST_CASE("validate_polygon_mesh: accepts mixed cages, refuses what quads refuse", "[connectivity]")
+{
+    // A square pyramid: one quad and four triangles.
+    const std::vector<uint32_t> sizes = {4, 3, 3, 3, 3};
+    const std::vector<uint32_t> idx = {0, 3, 2, 1, 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4};
+    CHECK(validate_polygon_mesh(5, sizes, idx).ok());
+    CHECK(build(5, sizes, idx).status == Status::not_quad);
+    std::vector<uint32_t> open(idx.begin(), idx.end() - 3);
+    CHECK(validate_polygon_mesh(5, {4, 3, 3, 3}, open).status == Status::boundary_edge);
+    CHECK(validate_polygon_mesh(5, {4, 3, 3, 3, 2}, std::vector<uint32_t>(idx.begin(), idx.end() - 1)).status ==
+          Status::degenerate_face);
+}
+
+TEST_CASE("analyze_mesh: tori, Klein bottles, cubes and genus-g surfaces", "[connectivity]")
+{
+    SECTION("4 x 4 torus is 2-colourable, 3 x 3 is not (paper, sec. 6.2)")
+    {
+        const MeshReport a = analyze_mesh(test::quad_mesh(make_torus(4, 4)));
+        CHECK(a.two_colorable);
+        CHECK(a.euler == 0);
+        CHECK(a.genus == 1);
+        CHECK(a.orientable);
+        CHECK(a.consistently_oriented);
+        const MeshReport b = analyze_mesh(test::quad_mesh(make_torus(3, 3)));
+        CHECK_FALSE(b.two_colorable);
+        const MeshReport c = analyze_mesh(test::quad_mesh(make_torus(4, 5)));
+        CHECK_FALSE(c.two_colorable);
+    }
+    SECTION("Klein bottle is not orientable and has no genus")
+    {
+        const MeshReport k = analyze_mesh(test::quad_mesh(make_klein(5, 6)));
+        CHECK_FALSE(k.orientable);
+        CHECK_FALSE(k.consistently_oriented);
+        CHECK(k.genus == -1);
+        CHECK(k.euler == 0);
+    }
+    SECTION("cube levels are spheres and 2-colourable (Catmull-Clark meshes are)")
+    {
+        for (uint32_t l = 0; l <= 4; ++l)
+        {
+            const MeshReport r = analyze_mesh(test::quad_mesh(make_cube(l)));
+            CHECK(r.euler == 2);
+            CHECK(r.genus == 0);
+            CHECK(r.two_colorable);
+        }
+    }
+    SECTION("a reversed face keeps the mesh orientable but not consistently oriented")
+    {
+        PolyMesh t = make_torus(5, 5);
+        std::reverse(t.indices.begin(), t.indices.begin() + 4);
+        const MeshReport r = analyze_mesh(test::quad_mesh(t));
+        CHECK(r.orientable);
+        CHECK_FALSE(r.consistently_oriented);
+        CHECK(!consistent_orientation(test::quad_mesh(t)).empty());
+    }
+}

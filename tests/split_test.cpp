@@ -1,0 +1,94 @@
+// The Hamiltonian split on every family of closed quad meshes: one closed cycle of 2F
+// triangles, each quad covered by its two halves, flips = cycles - 1 (paper, sec. 4-5).
+#include "test_support.h"
+
+using namespace hamstrip;
+
+TEST_CASE("hamiltonian_split: every n x m torus, 3 <= n, m <= 12", "[split]")
+{
+    for (uint32_t n = 3; n <= 12; ++n)
+        for (uint32_t m = 3; m <= 12; ++m)
+        {
+            INFO("torus " << n << " x " << m);
+            const QuadMesh mesh = test::quad_mesh(make_torus(n, m));
+            test::split_and_check(mesh, test::random_bits(mesh.num_faces(), 100 * n + m));
+            // All-zero bits are the worst case for cycle count (one per row or column family).
+            test::split_and_check(mesh, std::vector<uint8_t>(mesh.num_faces(), 0));
+        }
+}
+
+TEST_CASE("hamiltonian_split: cube levels 0 to 5", "[split]")
+{
+    for (uint32_t level = 0; level <= 5; ++level)
+    {
+        INFO("cube level " << level);
+        const PolyMesh cube = make_cube(level);
+        CHECK(cube.num_vertices() == 6u * (1u << (2 * level)) + 2u);
+        const QuadMesh mesh = test::quad_mesh(cube);
+        test::split_and_check(mesh, test::random_bits(mesh.num_faces(), level));
+    }
+}
+
+TEST_CASE("hamiltonian_split: Klein bottles", "[split]")
+{
+    for (uint32_t n : {3u, 4u, 5u, 8u, 11u})
+        for (uint32_t m : {3u, 4u, 6u, 9u})
+        {
+            INFO("klein " << n << " x " << m);
+            const QuadMesh mesh = test::quad_mesh(make_klein(n, m));
+            CHECK_FALSE(analyze_mesh(mesh).orientable);
+            test::split_and_check(mesh, test::random_bits(mesh.num_faces(), 7 * n + m));
+        }
+}
+
+TEST_CASE("hamiltonian_split: genus 2, 3 and 5 surfaces", "[split]")
+{
+    for (uint32_t g : {2u, 3u, 5u})
+    {
+        INFO("genus " << g);
+        const QuadMesh mesh = test::quad_mesh(make_genus(g, 2));
+        const MeshReport r = analyze_mesh(mesh);
+        CHECK(r.genus == int64_t(g));
+        test::split_and_check(mesh, test::random_bits(mesh.num_faces(), g));
+    }
+}
+
+TEST_CASE("hamiltonian_split: 100 random seeds on several meshes", "[split]")
+{
+    const std::vector<PolyMesh> meshes = {make_torus(7, 9), make_torus(16, 16), make_cube(3), make_klein(6, 7),
+                                          make_genus(3, 1)};
+    for (size_t i = 0; i < meshes.size(); ++i)
+    {
+        const QuadMesh mesh = test::quad_mesh(meshes[i]);
+        for (uint64_t seed = 0; seed < 100; ++seed)
+        {
+            INFO("mesh " << i << " seed " << seed);
+            test::split_and_check(mesh, test::random_bits(mesh.num_faces(), seed * 7919 + i));
+        }
+    }
+}
+
+TEST_CASE("hamiltonian_split: a restricted flip set that is too small is reported", "[split]")
+{
+    // All-zero bits on a 6 x 6 torus give several cycles; an empty-but-explicit S cannot join
+    // them, and the split must say so rather than pretend.
+    const QuadMesh mesh = test::quad_mesh(make_torus(6, 6));
+    std::vector<uint8_t> bits(mesh.num_faces(), 0);
+    const uint32_t before = count_cycles(mesh, bits);
+    REQUIRE(before > 1);
+    const std::vector<uint32_t> only_face_0 = {0};
+    const SplitStats st = hamiltonian_split(mesh, bits, only_face_0);
+    CHECK(st.cycles_before_join == before);
+    CHECK(st.cycles_after_join == before - st.flips);
+    CHECK(st.cycles_after_join > 1);
+    Strip strip;
+    CHECK_FALSE(extract_strip(mesh, bits, strip));
+}
+
+TEST_CASE("extract_strip: GL strip indices are T + 2 + swaps", "[split]")
+{
+    const QuadMesh mesh = test::quad_mesh(make_torus(10, 10));
+    Strip strip;
+    test::split_and_check(mesh, test::random_bits(mesh.num_faces(), 3), &strip);
+    CHECK(strip.gl.size() == size_t(strip.num_triangles()) + 2 + strip.num_swaps());
+}

@@ -1,0 +1,151 @@
+// An independent strip checker for the tests: decodes both strip forms the way a GPU would and
+// checks them against the raw quad list with plain std::map/std::set, sharing no code with the
+// library's own verify path.
+#pragma once
+
+#include <hamstrip/hamstrip.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace checker
+{
+
+using Tri = std::array<uint32_t, 3>;
+
+inline Tri sorted(Tri t)
+{
+    std::sort(t.begin(), t.end());
+    return t;
+}
+
+inline bool cyclic_equal(const Tri& a, const Tri& b)
+{
+    for (int r = 0; r < 3; ++r)
+        if (a[0] == b[r] && a[1] == b[(r + 1) % 3] && a[2] == b[(r + 2) % 3]) return true;
+    return false;
+}
+
+// The GPU's rule for GL_TRIANGLE_STRIP: triangle i is (j_i, j_i+1, j_i+2), odd ones have their
+// first two vertices exchanged, and triangles with a repeated index produce no fragments.
+inline std::vector<Tri> gpu_decode(const std::vector<uint32_t>& gl)
+{
+    std::vector<Tri> out;
+    for (size_t i = 0; i + 2 < gl.size(); ++i)
+    {
+        Tri t{gl[i], gl[i + 1], gl[i + 2]};
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+        if (i % 2 == 1) std::swap(t[0], t[1]);
+        out.push_back(t);
+    }
+    return out;
+}
+
+// The .strip format's rule for generalized strips.
+inline std::vector<Tri> generalized_decode(const std::vector<uint32_t>& g, const std::vector<uint8_t>& s)
+{
+    std::vector<Tri> out;
+    if (g.size() < 3) return out;
+    uint32_t a = g[0], b = g[1];
+    for (size_t t = 0; t + 2 < g.size(); ++t)
+    {
+        const uint32_t c = g[t + 2];
+        out.push_back({a, b, c});
+        if (t + 3 < g.size())
+        {
+            if (s.at(t)) b = c;
+            else a = b, b = c;
+        }
+    }
+    return out;
+}
+
+// Returns "" when the strip is a single closed Hamiltonian cover of the quads' triangulation.
+inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstrip::Strip& s)
+{
+    const size_t nf = quads.size() / 4, nt = 2 * nf;
+    std::set<std::pair<uint32_t, uint32_t>> edges;          // original edges, sorted pairs
+    std::map<std::pair<uint32_t, uint32_t>, int> directed;   // for the orientation test
+    std::map<Tri, std::vector<std::pair<size_t, int>>> halves; // sorted triangle -> (face, diagonal)
+    for (size_t f = 0; f < nf; ++f)
+    {
+        const uint32_t* q = quads.data() + 4 * f;
+        for (int k = 0; k < 4; ++k)
+        {
+            const uint32_t u = q[k], v = q[(k + 1) % 4];
+            edges.insert({std::min(u, v), std::max(u, v)});
+            ++directed[{u, v}];
+        }
+        halves[sorted({q[0], q[1], q[2]})].push_back({f, 0});
+        halves[sorted({q[2], q[3], q[0]})].push_back({f, 0});
+        halves[sorted({q[1], q[2], q[3]})].push_back({f, 1});
+        halves[sorted({q[3], q[0], q[1]})].push_back({f, 1});
+    }
+    bool oriented = true;
+    for (auto& [e, n] : directed)
+        if (n > 1) oriented = false;
+
+    auto shares_edge = [&](const Tri& a, const Tri& b) {
+        int common = 0;
+        uint32_t c[3];
+        for (uint32_t x : a)
+            if (x == b[0] || x == b[1] || x == b[2]) c[common++] = x;
+        return common == 2 && edges.count({std::min(c[0], c[1]), std::max(c[0], c[1])}) == 1;
+    };
+
+    const std::vector<Tri> gen = generalized_decode(s.generalized, s.swaps);
+    const std::vector<Tri> gpu = gpu_decode(s.gl);
+    if (s.generalized.size() != nt + 2) return "generalized strip has the wrong length";
+    if (s.swaps.size() != nt - 1) return "wrong number of swap bits";
+    if (gen.size() != nt) return "generalized strip decodes to " + std::to_string(gen.size()) + " triangles";
+    if (gpu.size() != nt) return "GL strip decodes to " + std::to_string(gpu.size()) + " triangles";
+    if (s.triangles.size() != 3 * nt) return "triangle list has the wrong length";
+
+    std::map<size_t, std::pair<int, int>> used; // face -> (diagonal, count)
+    for (size_t t = 0; t < nt; ++t)
+    {
+        const Tri listed{s.triangles[3 * t], s.triangles[3 * t + 1], s.triangles[3 * t + 2]};
+        if (sorted(gen[t]) != sorted(listed)) return "triangle list differs from generalized at " + std::to_string(t);
+        if (sorted(gpu[t]) != sorted(listed)) return "GL strip differs from the triangle list at " + std::to_string(t);
+        auto it = halves.find(sorted(listed));
+        if (it == halves.end()) return "triangle " + std::to_string(t) + " is not half of a quad";
+        bool placed = false;
+        for (auto [f, d] : it->second)
+        {
+            auto& u = used[f];
+            if (u.second == 0 || (u.first == d && u.second == 1))
+            {
+                // The listed triangle must keep its quad's winding: it is a rotation of the
+                // quad's own half.
+                const uint32_t* q = quads.data() + 4 * f;
+                const Tri h0 = d == 0 ? Tri{q[0], q[1], q[2]} : Tri{q[1], q[2], q[3]};
+                const Tri h1 = d == 0 ? Tri{q[2], q[3], q[0]} : Tri{q[3], q[0], q[1]};
+                if (!cyclic_equal(listed, h0) && !cyclic_equal(listed, h1)) continue;
+                if (oriented && !cyclic_equal(gpu[t], h0) && !cyclic_equal(gpu[t], h1))
+                    return "GL triangle " + std::to_string(t) + " has the wrong winding";
+                u = {d, u.second + 1};
+                placed = true;
+                break;
+            }
+        }
+        if (!placed) return "triangle " + std::to_string(t) + " covers a quad twice or mixes diagonals";
+        if (t > 0 && !shares_edge(gen[t - 1], gen[t]))
+            return "triangles " + std::to_string(t - 1) + " and " + std::to_string(t) + " share no original edge";
+    }
+    if (used.size() != nf) return "not every quad is covered";
+    for (auto& [f, u] : used)
+        if (u.second != 2) return "quad " + std::to_string(f) + " is not covered by two triangles";
+    if (!s.closed) return "strip is not closed";
+    if (!shares_edge(gen.back(), gen.front())) return "last and first triangles share no original edge";
+    const Tri& last = gen.back();
+    auto in_last = [&](uint32_t v) { return v == last[0] || v == last[1] || v == last[2]; };
+    if (!in_last(s.generalized[0]) || !in_last(s.generalized[1])) return "closing edge is not {g0,g1}";
+    return "";
+}
+
+} // namespace checker

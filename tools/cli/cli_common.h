@@ -1,0 +1,65 @@
+// Shared pieces of the hamstrip CLI: exit codes, the one-line error type, timers, and loading a
+// mesh file into a validated quad mesh.
+#pragma once
+
+#include <hamstrip/hamstrip.h>
+#include <hamstrip/shapes.h>
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+namespace hamstrip::cli
+{
+
+// Exit codes, documented in docs/cli.md and docs/errors.md. Distinct per failure class.
+enum Exit : int
+{
+    exit_ok = 0,
+    exit_usage = 1,      // bad command line
+    exit_input = 2,      // input file missing, unreadable or malformed
+    exit_topology = 3,   // the mesh is readable but its topology is unsupported
+    exit_output = 4,     // an output file could not be written
+    exit_invalid = 5,    // verify: the strip is not a valid single cover
+    exit_internal = 6,   // a bug: an invariant failed
+    exit_too_large = 7,  // the job would exceed --max-faces
+};
+
+// Thrown by commands; main prints "hamstrip: error: <message>" and exits with `code`.
+struct Error : std::runtime_error
+{
+    int code;
+    Error(int c, const std::string& what) : std::runtime_error(what), code(c) {}
+};
+
+class Timer
+{
+public:
+    Timer() : start_(std::chrono::steady_clock::now()) {}
+    double ms() const
+    {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+    }
+    double lap()
+    {
+        const auto now = std::chrono::steady_clock::now();
+        const double r = std::chrono::duration<double, std::milli>(now - start_).count();
+        start_ = now;
+        return r;
+    }
+
+private:
+    std::chrono::steady_clock::time_point start_;
+};
+
+// Reads any mesh file OpenMesh reads; throws Error(exit_input) with "FILE: problem".
+PolyMesh load_mesh(const std::string& path);
+
+// Builds and validates the quad connectivity; throws Error(exit_topology) naming the file
+// and the first offending element. `hint` is appended (e.g. the flag that would help).
+QuadMesh to_quad_mesh(const std::string& path, const PolyMesh& mesh);
+
+// Writes `content` atomically; throws Error(exit_output). Refuses to overwrite `input`.
+void write_output(const std::string& path, const std::string& content, const std::string& input);
+
+} // namespace hamstrip::cli

@@ -1,0 +1,28 @@
+// Subcommand registry: the list of commands and the dispatch to the selected one.
+#include "commands.h"
+
+namespace hamstrip::cli
+{
+
+std::vector<Command>& commands()
+{
+    static std::vector<Command> list;
+    return list;
+}
+
+void register_commands(CLI::App& app)
+{
+    register_gen(app);
+    register_strip(app);
+    register_verify(app);
+}
+
+int run_selected(CLI::App& app)
+{
+    for (const Command& c : commands())
+        if (c.app->parsed()) return c.run();
+    (void)app;
+    return 1;
+}
+
+} // namespace hamstrip::cli

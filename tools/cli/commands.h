@@ -1,0 +1,31 @@
+// The subcommands of the hamstrip CLI. Each lives in its own cmd_<name>.cpp and registers its
+// options and the function that runs it.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hamstrip::cli
+{
+
+// A subcommand: its CLI11 node and the function run when it was selected.
+struct Command
+{
+    CLI::App* app;
+    std::function<int()> run;
+};
+
+// Every command's registration function appends to this list.
+std::vector<Command>& commands();
+
+void register_commands(CLI::App& app);
+int run_selected(CLI::App& app);
+
+void register_gen(CLI::App& app);
+void register_strip(CLI::App& app);
+void register_verify(CLI::App& app);
+
+} // namespace hamstrip::cli
