@@ -1,0 +1,1019 @@
+// Pre-scan of mesh files before OpenMesh reads them (see mesh_guard.h and mesh_reader.h).
+//
+// Each guard mirrors how OpenMesh 9.0 consumes its format (line-based OBJ, token-based ASCII OFF
+// and PLY, fixed records in the binary variants) so that "the guard accepts" means "OpenMesh will
+// read exactly this". The walks are bounded by the bytes present, never by a declared count, so a
+// header claiming a billion elements costs nothing; nothing is allocated per element except the
+// per-face size and line that the reader compares with OpenMesh's result.
+#include "mesh_guard.h"
+
+#include <algorithm>
+#include <bit>
+#include <cfloat>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace hamstrip::io::detail
+{
+namespace
+{
+
+constexpr uint64_t max_count = 0xfffffffeu; // the core indexes with uint32 (invalid_index reserved)
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(char c) { return is_blank(c) || c == '\n'; }
+
+std::string str(uint64_t v) { return std::to_string(v); }
+std::string str(int64_t v) { return std::to_string(v); }
+
+// A token quoted for a message, shortened so that garbage cannot flood the line.
+std::string quote(std::string_view tok)
+{
+    std::string out = "'";
+    for (char c : tok.substr(0, 40))
+        out += (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) ? '?' : c;
+    if (tok.size() > 40)
+        out += "...";
+    return out + "'";
+}
+
+GuardResult fail(std::string message)
+{
+    GuardResult r;
+    r.error = std::move(message);
+    return r;
+}
+
+std::string at_line(uint64_t line) { return "line " + str(line) + ": "; }
+
+enum class Num : uint8_t
+{
+    ok,
+    bad,
+    non_finite,
+    overflow,
+};
+
+// A whole token as a coordinate. OpenMesh parses with istream and stores a float, so a value
+// beyond float range would silently become infinite: that is refused like inf and nan.
+Num parse_coord(std::string_view tok, double& out)
+{
+    if (!tok.empty() && tok[0] == '+') // istream accepts a '+' sign, from_chars does not
+        tok.remove_prefix(1);
+    const char* end = tok.data() + tok.size();
+    auto [p, ec] = std::from_chars(tok.data(), end, out);
+    if (ec == std::errc::result_out_of_range)
+        return Num::overflow;
+    if (ec != std::errc() || p != end || tok.empty())
+        return Num::bad;
+    if (!std::isfinite(out))
+        return Num::non_finite;
+    if (std::fabs(out) > double(FLT_MAX))
+        return Num::overflow;
+    return Num::ok;
+}
+
+std::string coord_problem(Num n, std::string_view tok)
+{
+    switch (n)
+    {
+    case Num::bad: return "coordinate " + quote(tok) + " is not a number";
+    case Num::non_finite: return "non-finite coordinate " + quote(tok);
+    case Num::overflow: return "coordinate " + quote(tok) + " is out of float range";
+    case Num::ok: break;
+    }
+    return {};
+}
+
+// A whole token as a decimal integer. overflow is set (and out saturated) beyond int64.
+bool parse_int(std::string_view tok, int64_t& out, bool& overflow)
+{
+    overflow = false;
+    if (!tok.empty() && tok[0] == '+')
+        tok.remove_prefix(1);
+    const char* end = tok.data() + tok.size();
+    auto [p, ec] = std::from_chars(tok.data(), end, out);
+    if (tok.empty() || p != end)
+        return false;
+    if (ec == std::errc::result_out_of_range)
+    {
+        overflow = true;
+        out = tok[0] == '-' ? std::numeric_limits<int64_t>::min() : std::numeric_limits<int64_t>::max();
+        return true;
+    }
+    return ec == std::errc();
+}
+
+// The 1-based line holding byte offset pos (error paths only).
+uint64_t line_of(std::string_view s, size_t pos)
+{
+    return 1 + uint64_t(std::count(s.begin(), s.begin() + std::ptrdiff_t(std::min(pos, s.size())), '\n'));
+}
+
+// Text formats must not hold NUL bytes: a binary file renamed .obj is refused up front instead of
+// being read as a mesh with no faces.
+bool has_nul(std::string_view s, std::string& error)
+{
+    size_t z = s.find('\0');
+    if (z == std::string_view::npos)
+        return false;
+    error = at_line(line_of(s, z)) + "binary data (a NUL byte at offset " + str(uint64_t(z)) +
+            "); this is not a text file";
+    return true;
+}
+
+// Whitespace-separated tokens across lines, as istream >> reads them, with the line of each.
+struct Tokens
+{
+    std::string_view s;
+    size_t pos = 0;
+    uint64_t line = 1; // line of the last token returned
+
+    std::string_view next()
+    {
+        while (pos < s.size() && is_space(s[pos]))
+        {
+            if (s[pos] == '\n')
+                ++line;
+            ++pos;
+        }
+        size_t b = pos;
+        while (pos < s.size() && !is_space(s[pos]))
+            ++pos;
+        return s.substr(b, pos - b);
+    }
+    // True when only blanks remain before the end of the current line.
+    bool line_rest_blank() const
+    {
+        for (size_t i = pos; i < s.size() && s[i] != '\n'; ++i)
+            if (!is_blank(s[i]))
+                return false;
+        return true;
+    }
+    // Consumes the rest of the current line (std::getline).
+    void skip_line()
+    {
+        while (pos < s.size() && s[pos] != '\n')
+            ++pos;
+        if (pos < s.size())
+        {
+            ++pos;
+            ++line;
+        }
+    }
+};
+
+uint32_t clamp_line(uint64_t line) { return uint32_t(std::min<uint64_t>(line, 0xffffffffu)); }
+
+// Repeated vertex in a face, for formats whose reader would alter the face (OBJ). Small faces are
+// checked pairwise; large ones through a sorted copy.
+bool find_repeat(const std::vector<int64_t>& v, int64_t& repeated)
+{
+    if (v.size() <= 16)
+    {
+        for (size_t i = 0; i < v.size(); ++i)
+            for (size_t j = i + 1; j < v.size(); ++j)
+                if (v[i] == v[j])
+                {
+                    repeated = v[i];
+                    return true;
+                }
+        return false;
+    }
+    std::vector<int64_t> s = v;
+    std::sort(s.begin(), s.end());
+    auto it = std::adjacent_find(s.begin(), s.end());
+    if (it == s.end())
+        return false;
+    repeated = *it;
+    return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Binary reading helpers
+// ---------------------------------------------------------------------------------------------
+
+template <typename T> T load(const char* p, bool big_endian)
+{
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, p, sizeof(T));
+    if (big_endian != (std::endian::native == std::endian::big))
+        std::reverse(b, b + sizeof(T));
+    T v;
+    std::memcpy(&v, b, sizeof(T));
+    return v;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// OBJ: line-based. OpenMesh reads "v" lines in a first pass (a line whose x y z do not parse is
+// dropped, shifting every later index), then "f" lines: a vertex reference that does not parse is
+// dropped from its face, negative references are relative to the "v" lines above, repeated
+// vertices are removed and faces left with fewer than 3 vertices vanish. All of that is silent, so
+// here every "v" line must hold 3 finite float coordinates and every reference must be a valid
+// integer naming a distinct vertex.
+// ---------------------------------------------------------------------------------------------
+
+GuardResult guard_obj(std::string_view s)
+{
+    GuardResult r;
+    if (has_nul(s, r.error))
+        return r;
+
+    uint64_t nv = 0;
+    uint64_t line = 0;
+    std::vector<int64_t> face;
+    struct Forward
+    {
+        uint64_t line;
+        int64_t value;
+        std::string text; // the reference as written
+    };
+    std::vector<Forward> forward; // faces referring past the vertices defined so far
+
+    size_t pos = 0;
+    while (pos < s.size())
+    {
+        size_t end = s.find('\n', pos);
+        if (end == std::string_view::npos)
+            end = s.size();
+        std::string_view ln = s.substr(pos, end - pos);
+        pos = end + 1;
+        ++line;
+
+        size_t i = 0;
+        auto token = [&]() {
+            while (i < ln.size() && is_blank(ln[i]))
+                ++i;
+            size_t b = i;
+            while (i < ln.size() && !is_blank(ln[i]))
+                ++i;
+            return ln.substr(b, i - b);
+        };
+        std::string_view kw = token();
+        if (kw.empty() || kw[0] == '#')
+            continue;
+
+        if (kw == "v")
+        {
+            ++nv;
+            for (int c = 0; c < 3; ++c)
+            {
+                std::string_view tok = token();
+                if (tok.empty() || tok[0] == '#')
+                    return fail(at_line(line) + "vertex " + str(nv) + " has fewer than 3 coordinates");
+                double x;
+                Num n = parse_coord(tok, x);
+                if (n != Num::ok)
+                    return fail(at_line(line) + "vertex " + str(nv) + ": " + coord_problem(n, tok));
+            }
+            if (nv > max_count)
+                return fail(at_line(line) + "more than " + str(max_count) + " vertices");
+        }
+        else if (kw == "f")
+        {
+            face.clear();
+            int64_t max_ref = 0;
+            std::string_view max_text;
+            for (std::string_view tok = token(); !tok.empty(); tok = token())
+            {
+                std::string_view ref = tok.substr(0, tok.find('/'));
+                int64_t v;
+                bool overflow;
+                if (tok[0] == '#')
+                {
+                    // OpenMesh skips tokens that are not numbers but would still take a number
+                    // after the '#' as a vertex: only a comment without numbers is harmless.
+                    for (tok = token(); !tok.empty(); tok = token())
+                        if (parse_int(tok.substr(0, tok.find('/')), v, overflow))
+                            return fail(at_line(line) + "number " + quote(tok) +
+                                        " after '#' in a face line (OpenMesh's OBJ reader would read it as a vertex)");
+                    break;
+                }
+                if (!parse_int(ref, v, overflow))
+                    return fail(at_line(line) + "bad vertex reference " + quote(tok));
+                // Beyond int32 OpenMesh's istream parse fails and drops the reference silently. Such
+                // an index is beyond any vertex count OpenMesh can hold: report it against the count.
+                if (overflow || v > int64_t(std::numeric_limits<int32_t>::max()))
+                    v = std::numeric_limits<int64_t>::max();
+                if (v < -int64_t(std::numeric_limits<int32_t>::max()))
+                    return fail(at_line(line) + "relative vertex reference " + quote(ref) +
+                                " points before the first vertex (" + str(nv) + " vertices are defined above it)");
+                if (v == 0)
+                    return fail(at_line(line) + "vertex reference 0 (OBJ indices start at 1)");
+                if (v < 0)
+                {
+                    int64_t resolved = int64_t(nv) + 1 + v;
+                    if (resolved < 1)
+                        return fail(at_line(line) + "relative vertex reference " + str(v) +
+                                    " points before the first vertex (" + str(nv) +
+                                    " vertices are defined above it)");
+                    v = resolved;
+                }
+                if (v > max_ref)
+                {
+                    max_ref = v;
+                    max_text = ref;
+                }
+                face.push_back(v == std::numeric_limits<int64_t>::max() ? -int64_t(face.size()) - 1 : v);
+            }
+            if (face.size() < 3)
+                return fail(at_line(line) + "face with " + str(uint64_t(face.size())) +
+                            (face.size() == 1 ? " vertex" : " vertices") + " (a face needs at least 3)");
+            int64_t repeated;
+            if (find_repeat(face, repeated))
+                return fail(at_line(line) + "face repeats vertex " + str(repeated) +
+                            " (OpenMesh's OBJ reader would silently drop the repeat)");
+            if (uint64_t(max_ref) > nv)
+                forward.push_back({line, max_ref, std::string(max_text)});
+            if (r.face_sizes.size() >= max_count)
+                return fail(at_line(line) + "more than " + str(max_count) + " faces");
+            r.face_sizes.push_back(uint32_t(face.size()));
+            r.face_lines.push_back(clamp_line(line));
+        }
+    }
+    for (const Forward& f : forward)
+        if (uint64_t(f.value) > nv)
+            return fail(at_line(f.line) + "face refers to vertex " + f.text + ", but the file has " +
+                        str(nv) + (nv == 1 ? " vertex" : " vertices"));
+    r.vertices = nv;
+    r.faces = r.face_sizes.size();
+    return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// OFF: OpenMesh takes the first line as the keyword ([ST][C][N][4][n]OFF [BINARY]) and reads the
+// counts from what follows it with istream >>; there is no comment handling. Vertices are three
+// floats (plus a normal for N) and the rest of their line; faces are a count and that many indices
+// (plus the rest of the line with C). On a bad number the stream fails and OpenMesh goes on
+// delivering uninitialised values; on a short file it repeats the last face; a huge count makes
+// it loop for minutes. Hence the full walk below.
+// ---------------------------------------------------------------------------------------------
+
+namespace
+{
+
+struct OffHeader
+{
+    bool texcoord = false, color = false, normal = false, binary = false;
+    size_t body = 0; // offset just past the keyword line
+};
+
+bool parse_off_keyword(std::string_view s, OffHeader& h, std::string& error)
+{
+    size_t eol = s.find('\n');
+    std::string_view first = s.substr(0, eol);
+    h.body = eol == std::string_view::npos ? s.size() : eol + 1;
+    std::string_view p = first;
+    if (p.starts_with("ST"))
+    {
+        h.texcoord = true;
+        p.remove_prefix(2);
+    }
+    if (p.starts_with("C"))
+    {
+        h.color = true;
+        p.remove_prefix(1);
+    }
+    if (p.starts_with("N"))
+    {
+        h.normal = true;
+        p.remove_prefix(1);
+    }
+    if (p.starts_with("4") || p.starts_with("n"))
+    {
+        error = "line 1: 4OFF and nOFF (vertex dimension other than 3) are not supported";
+        return false;
+    }
+    if (!p.starts_with("OFF"))
+    {
+        error = "line 1: not an OFF file (it does not begin with the OFF keyword)";
+        return false;
+    }
+    p.remove_prefix(3);
+    size_t i = 0;
+    while (i < p.size() && is_blank(p[i]))
+        ++i;
+    p.remove_prefix(i);
+    if (p.starts_with("BINARY"))
+    {
+        h.binary = true;
+        p.remove_prefix(6);
+    }
+    for (char c : p)
+        if (!is_blank(c))
+        {
+            error = "line 1: text after the OFF keyword (OpenMesh reads the counts from the next line)";
+            return false;
+        }
+    return true;
+}
+
+} // namespace
+
+GuardResult guard_off(std::string_view s)
+{
+    GuardResult r;
+    OffHeader h;
+    if (!parse_off_keyword(s, h, r.error))
+        return r;
+    r.binary = h.binary;
+
+    if (h.binary)
+    {
+        // OpenMesh reads little-endian uint32 counts and float32 values. Only the variants whose
+        // record layout does not depend on reader options are accepted.
+        if (h.color)
+            return fail("binary COFF is not supported (OpenMesh's colour layout depends on options)");
+        size_t p = h.body;
+        if (s.size() < p + 12)
+            return fail("binary OFF header is truncated (no vertex and face counts)");
+        uint64_t nv = load<uint32_t>(s.data() + p, false);
+        uint64_t nf = load<uint32_t>(s.data() + p + 4, false);
+        p += 12;
+        uint64_t vrec = 12u + (h.normal ? 12u : 0u) + (h.texcoord ? 8u : 0u);
+        if (nv > max_count || nf > max_count || nv * vrec + nf * 16 > s.size() - p)
+            return fail("header declares " + str(nv) + " vertices and " + str(nf) +
+                        " faces, more than the file's " + str(uint64_t(s.size())) + " bytes can hold");
+        for (uint64_t v = 0; v < nv; ++v, p += vrec)
+            for (int c = 0; c < 3; ++c)
+            {
+                float x = load<float>(s.data() + p + 4 * size_t(c), false);
+                if (!std::isfinite(x))
+                    return fail("vertex " + str(v) + " has a non-finite coordinate");
+            }
+        r.face_sizes.reserve(size_t(nf));
+        for (uint64_t f = 0; f < nf; ++f)
+        {
+            if (s.size() - p < 4)
+                return fail("file ends inside face " + str(f) + " of " + str(nf));
+            uint64_t k = load<uint32_t>(s.data() + p, false);
+            p += 4;
+            if (k > (s.size() - p) / 4)
+                return fail("file ends inside face " + str(f) + " of " + str(nf) + " (it declares " +
+                            str(k) + " vertices)");
+            if (k < 3)
+                return fail("face " + str(f) + " has " + str(k) + " vertices (a face needs at least 3)");
+            for (uint64_t j = 0; j < k; ++j, p += 4)
+            {
+                uint64_t idx = load<uint32_t>(s.data() + p, false);
+                if (idx >= nv)
+                    return fail("face " + str(f) + " refers to vertex " + str(idx) + ", but the file has " +
+                                str(nv) + " vertices");
+            }
+            r.face_sizes.push_back(uint32_t(k));
+        }
+        r.vertices = nv;
+        r.faces = nf;
+        return r;
+    }
+
+    if (has_nul(s, r.error))
+        return r;
+    Tokens t{s, h.body, 2};
+    uint64_t counts[3] = {};
+    const char* names[3] = {"vertex count", "face count", "edge count"};
+    for (int c = 0; c < 3; ++c)
+    {
+        std::string_view tok = t.next();
+        int64_t v;
+        bool overflow;
+        if (tok.empty())
+            return fail(at_line(t.line) + "file ends before the " + names[c]);
+        if (tok[0] == '#')
+            return fail(at_line(t.line) + "comment before the counts (OpenMesh's OFF reader does not skip comments)");
+        if (!parse_int(tok, v, overflow) || v < 0)
+            return fail(at_line(t.line) + "bad " + names[c] + " " + quote(tok));
+        counts[c] = overflow ? std::numeric_limits<uint64_t>::max() : uint64_t(v);
+    }
+    const uint64_t nv = counts[0], nf = counts[1];
+    if (nv > max_count || nf > max_count)
+        return fail(at_line(t.line) + "header declares " + str(nv) + " vertices and " + str(nf) +
+                    " faces, beyond 32-bit indices");
+    // The walk below stops at the end of the bytes, whatever the header says; when it stops early
+    // and the counts could never have fitted (the shortest vertex is "0 0 0" plus a separator, the
+    // shortest face "3 0 1 2" plus one), the message says so.
+    const uint64_t rest = s.size() - std::min(s.size(), t.pos);
+    const bool impossible = nv * 6 + nf * 8 > rest + 1;
+    const std::string header_note =
+        impossible ? "; the header declares " + str(nv) + " vertices and " + str(nf) + " faces, more than the " +
+                         str(rest) + " bytes after it can hold"
+                   : "";
+    t.skip_line();
+
+    const int per_vertex = h.normal ? 6 : 3;
+    for (uint64_t v = 0; v < nv; ++v)
+    {
+        for (int c = 0; c < per_vertex; ++c)
+        {
+            std::string_view tok = t.next();
+            if (tok.empty())
+                return fail("file ends inside vertex " + str(v) + " of " + str(nv) + " (line " + str(t.line) + ")" +
+                            header_note);
+            double x;
+            Num n = parse_coord(tok, x);
+            if (n != Num::ok)
+                return fail(at_line(t.line) + "vertex " + str(v) + ": " + coord_problem(n, tok) +
+                            (tok[0] == '#' ? " (OpenMesh's OFF reader does not skip comments)" : ""));
+        }
+        t.skip_line(); // OpenMesh reads colours and texture coordinates from the rest of the line
+    }
+    r.face_sizes.reserve(size_t(std::min(nf, rest / 8 + 1)));
+    r.face_lines.reserve(size_t(std::min(nf, rest / 8 + 1)));
+    for (uint64_t f = 0; f < nf; ++f)
+    {
+        std::string_view tok = t.next();
+        if (tok.empty())
+            return fail("file ends after " + str(f) + " of " + str(nf) + " faces (line " + str(t.line) + ")" +
+                        header_note);
+        uint64_t face_line = t.line;
+        int64_t k;
+        bool overflow;
+        if (!parse_int(tok, k, overflow) || k < 0 || overflow)
+            return fail(at_line(t.line) + "face " + str(f) + ": bad vertex count " + quote(tok) +
+                        (tok[0] == '#' ? " (OpenMesh's OFF reader does not skip comments)" : ""));
+        if (k < 3)
+            return fail(at_line(t.line) + "face " + str(f) + " has " + str(k) +
+                        (k == 1 ? " vertex" : " vertices") + " (a face needs at least 3)");
+        for (int64_t j = 0; j < k; ++j)
+        {
+            tok = t.next();
+            if (tok.empty())
+                return fail("file ends inside face " + str(f) + " of " + str(nf) + " (line " + str(t.line) + ")" +
+                            header_note);
+            int64_t idx;
+            if (!parse_int(tok, idx, overflow))
+                return fail(at_line(t.line) + "face " + str(f) + ": bad vertex index " + quote(tok));
+            if (idx < 0 || uint64_t(idx) >= nv)
+                return fail(at_line(t.line) + "face " + str(f) + " refers to vertex " + std::string(tok) +
+                            ", but the file has " + str(nv) + " vertices");
+        }
+        if (h.color)
+            t.skip_line();
+        else if (!t.line_rest_blank())
+            return fail(at_line(t.line) + "unexpected values after face " + str(f) +
+                        "'s indices (per-face colours need a COFF header)");
+        r.face_sizes.push_back(uint32_t(k));
+        r.face_lines.push_back(clamp_line(face_line));
+    }
+    r.vertices = nv;
+    r.faces = nf;
+    return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// PLY: the header is parsed here in full; the body is walked element by element, property by
+// property, in ASCII (tokens) or binary (fixed-size scalars, counted lists). OpenMesh accepts an
+// ASCII "nan" by failing its stream and returning empty faces, and a short ASCII file by
+// returning fewer faces, both with success; so every token must be a finite number of its type.
+// ---------------------------------------------------------------------------------------------
+
+namespace
+{
+
+enum class PlyType : uint8_t
+{
+    none,
+    i8,
+    u8,
+    i16,
+    u16,
+    i32,
+    u32,
+    f32,
+    f64,
+};
+
+PlyType ply_type(std::string_view n)
+{
+    if (n == "char" || n == "int8") return PlyType::i8;
+    if (n == "uchar" || n == "uint8") return PlyType::u8;
+    if (n == "short" || n == "int16") return PlyType::i16;
+    if (n == "ushort" || n == "uint16") return PlyType::u16;
+    if (n == "int" || n == "int32") return PlyType::i32;
+    if (n == "uint" || n == "uint32") return PlyType::u32;
+    if (n == "float" || n == "float32") return PlyType::f32;
+    if (n == "double" || n == "float64") return PlyType::f64;
+    return PlyType::none;
+}
+
+size_t ply_size(PlyType t)
+{
+    switch (t)
+    {
+    case PlyType::i8:
+    case PlyType::u8: return 1;
+    case PlyType::i16:
+    case PlyType::u16: return 2;
+    case PlyType::i32:
+    case PlyType::u32:
+    case PlyType::f32: return 4;
+    case PlyType::f64: return 8;
+    case PlyType::none: break;
+    }
+    return 0;
+}
+
+bool ply_is_float(PlyType t) { return t == PlyType::f32 || t == PlyType::f64; }
+
+struct PlyProperty
+{
+    std::string name;
+    PlyType type = PlyType::none;       // scalar type, or the list's item type
+    PlyType count_type = PlyType::none; // list count type; none for a scalar
+};
+
+struct PlyElement
+{
+    std::string name;
+    uint64_t count = 0;
+    std::vector<PlyProperty> props;
+};
+
+// Reads one binary scalar as a double (integers exactly up to 2^53, which covers every index).
+double load_ply(const char* p, PlyType t, bool be)
+{
+    switch (t)
+    {
+    case PlyType::i8: return double(int8_t(*p));
+    case PlyType::u8: return double(uint8_t(*p));
+    case PlyType::i16: return double(load<int16_t>(p, be));
+    case PlyType::u16: return double(load<uint16_t>(p, be));
+    case PlyType::i32: return double(load<int32_t>(p, be));
+    case PlyType::u32: return double(load<uint32_t>(p, be));
+    case PlyType::f32: return double(load<float>(p, be));
+    case PlyType::f64: return load<double>(p, be);
+    case PlyType::none: break;
+    }
+    return 0;
+}
+
+bool is_face_list(const PlyElement& e, const PlyProperty& p)
+{
+    return e.name == "face" && p.count_type != PlyType::none &&
+           (p.name == "vertex_indices" || p.name == "vertex_index");
+}
+
+bool is_position(const PlyElement& e, const PlyProperty& p)
+{
+    return e.name == "vertex" && p.count_type == PlyType::none && (p.name == "x" || p.name == "y" || p.name == "z");
+}
+
+} // namespace
+
+GuardResult guard_ply(std::string_view s)
+{
+    GuardResult r;
+    if (!(s.starts_with("ply\n") || s.starts_with("ply\r\n")))
+        return fail("line 1: not a PLY file (it does not begin with 'ply')");
+
+    // Header.
+    std::vector<PlyElement> elements;
+    int format = -1; // 0 ascii, 1 binary little endian, 2 binary big endian
+    uint64_t line = 0;
+    size_t pos = 0;
+    bool ended = false;
+    while (pos < s.size() && !ended)
+    {
+        size_t end = s.find('\n', pos);
+        if (end == std::string_view::npos)
+            return fail("the header has no end_header line");
+        std::string_view ln = s.substr(pos, end - pos);
+        pos = end + 1;
+        ++line;
+        if (line == 1)
+            continue;
+        std::vector<std::string_view> w;
+        for (size_t i = 0; i < ln.size();)
+        {
+            while (i < ln.size() && is_blank(ln[i]))
+                ++i;
+            size_t b = i;
+            while (i < ln.size() && !is_blank(ln[i]))
+                ++i;
+            if (i > b)
+                w.push_back(ln.substr(b, i - b));
+        }
+        if (w.empty() || w[0] == "comment" || w[0] == "obj_info")
+            continue;
+        if (w[0] == "end_header")
+            ended = true;
+        else if (w[0] == "format")
+        {
+            if (w.size() < 2)
+                return fail(at_line(line) + "format line without a format");
+            if (w[1] == "ascii") format = 0;
+            else if (w[1] == "binary_little_endian") format = 1;
+            else if (w[1] == "binary_big_endian") format = 2;
+            else return fail(at_line(line) + "unknown PLY format " + quote(w[1]));
+        }
+        else if (w[0] == "element")
+        {
+            int64_t n;
+            bool overflow;
+            if (w.size() != 3 || !parse_int(w[2], n, overflow) || n < 0)
+                return fail(at_line(line) + "bad element line");
+            elements.push_back({std::string(w[1]), overflow ? std::numeric_limits<uint64_t>::max() : uint64_t(n), {}});
+        }
+        else if (w[0] == "property")
+        {
+            if (elements.empty())
+                return fail(at_line(line) + "property before any element");
+            PlyProperty p;
+            if (w.size() == 5 && w[1] == "list")
+            {
+                p.count_type = ply_type(w[2]);
+                p.type = ply_type(w[3]);
+                p.name = std::string(w[4]);
+                if (p.count_type == PlyType::none || ply_is_float(p.count_type) || p.type == PlyType::none)
+                    return fail(at_line(line) + "bad list property types");
+            }
+            else if (w.size() == 3)
+            {
+                p.type = ply_type(w[1]);
+                p.name = std::string(w[2]);
+                if (p.type == PlyType::none)
+                    return fail(at_line(line) + "unknown property type " + quote(w[1]));
+            }
+            else
+                return fail(at_line(line) + "bad property line");
+            elements.back().props.push_back(std::move(p));
+        }
+        else
+            return fail(at_line(line) + "unknown header keyword " + quote(w[0]));
+    }
+    if (!ended)
+        return fail("the header has no end_header line");
+    if (format < 0)
+        return fail("the header has no format line");
+    r.binary = format != 0;
+    const bool be = format == 2;
+
+    uint64_t nv = 0;
+    bool have_faces = false;
+    const uint64_t body = s.size() - pos;
+    uint64_t min_bytes = 0;
+    for (const PlyElement& e : elements)
+    {
+        uint64_t item = 0; // the smallest encoding of one item
+        for (const PlyProperty& p : e.props)
+            item += format == 0 ? 2 : ply_size(p.count_type == PlyType::none ? p.type : p.count_type);
+        if (e.count > max_count || (e.count > 0 && item == 0 && e.count > body) ||
+            (item > 0 && e.count > (body + 1) / item) || (min_bytes += e.count * item) > body + 1)
+            return fail("header declares " + str(e.count) + " " + e.name + " elements, more than the " + str(body) +
+                        " bytes after the header can hold");
+        if (e.name == "vertex")
+            nv = e.count;
+        if (e.name == "face")
+        {
+            r.faces = e.count;
+            for (const PlyProperty& p : e.props)
+                have_faces = have_faces || is_face_list(e, p);
+            if (!have_faces && e.count > 0)
+                return fail("the face element has no vertex_indices list");
+        }
+    }
+    r.vertices = nv;
+    r.face_sizes.reserve(size_t(r.faces));
+
+    if (format == 0)
+    {
+        if (has_nul(s.substr(pos), r.error))
+            return fail("after the header: binary data in an ASCII PLY file");
+        Tokens t{s, pos, line + 1};
+        for (const PlyElement& e : elements)
+            for (uint64_t i = 0; i < e.count; ++i)
+                for (const PlyProperty& p : e.props)
+                {
+                    auto where = [&] { return e.name + " " + str(i) + " (line " + str(t.line) + ")"; };
+                    uint64_t n = 1;
+                    bool face_list = is_face_list(e, p);
+                    if (p.count_type != PlyType::none)
+                    {
+                        std::string_view tok = t.next();
+                        int64_t k;
+                        bool overflow;
+                        if (tok.empty())
+                            return fail("file ends inside " + where());
+                        if (!parse_int(tok, k, overflow) || k < 0 || overflow)
+                            return fail(where() + ": bad list count " + quote(tok));
+                        if (face_list)
+                        {
+                            if (k < 3)
+                                return fail(where() + " has " + str(k) + (k == 1 ? " vertex" : " vertices") +
+                                            " (a face needs at least 3)");
+                            r.face_sizes.push_back(uint32_t(std::min<int64_t>(k, 0xffffffff)));
+                            r.face_lines.push_back(clamp_line(t.line));
+                        }
+                        n = uint64_t(k);
+                    }
+                    for (uint64_t j = 0; j < n; ++j)
+                    {
+                        std::string_view tok = t.next();
+                        if (tok.empty())
+                            return fail("file ends inside " + where());
+                        if (ply_is_float(p.type))
+                        {
+                            double x;
+                            Num num = parse_coord(tok, x);
+                            // Any float may be a coordinate; a normal beyond float range is harmless
+                            // but a nan or inf anywhere fails OpenMesh's stream.
+                            if (num == Num::bad || num == Num::non_finite || (num == Num::overflow && is_position(e, p)))
+                                return fail(where() + ": property " + p.name + ": " + coord_problem(num, tok));
+                        }
+                        else
+                        {
+                            int64_t v;
+                            bool overflow;
+                            if (!parse_int(tok, v, overflow))
+                                return fail(where() + ": property " + p.name + ": " + quote(tok) + " is not an integer");
+                            if (face_list && (v < 0 || uint64_t(v) >= nv))
+                                return fail(where() + " refers to vertex " + std::string(tok) + ", but the file has " +
+                                            str(nv) + " vertices");
+                        }
+                    }
+                }
+        return r;
+    }
+
+    const char* base = s.data();
+    uint64_t p = pos;
+    for (const PlyElement& e : elements)
+        for (uint64_t i = 0; i < e.count; ++i)
+            for (const PlyProperty& prop : e.props)
+            {
+                auto where = [&] { return e.name + " " + str(i) + " of " + str(e.count); };
+                uint64_t n = 1;
+                bool face_list = is_face_list(e, prop);
+                if (prop.count_type != PlyType::none)
+                {
+                    size_t cs = ply_size(prop.count_type);
+                    if (s.size() - p < cs)
+                        return fail("file ends inside " + where());
+                    double k = load_ply(base + p, prop.count_type, be);
+                    p += cs;
+                    if (k < 0)
+                        return fail(where() + ": negative list count");
+                    n = uint64_t(k);
+                    if (face_list)
+                    {
+                        if (n < 3)
+                            return fail(where() + " has " + str(n) + (n == 1 ? " vertex" : " vertices") +
+                                        " (a face needs at least 3)");
+                        r.face_sizes.push_back(uint32_t(n));
+                    }
+                }
+                size_t size = ply_size(prop.type);
+                if ((s.size() - p) / size < n)
+                    return fail("file ends inside " + where());
+                if (face_list)
+                    for (uint64_t j = 0; j < n; ++j)
+                    {
+                        double v = load_ply(base + p + j * size, prop.type, be);
+                        if (v < 0 || v >= double(nv))
+                            return fail(where() + " refers to vertex " + str(int64_t(v)) + ", but the file has " +
+                                        str(nv) + " vertices");
+                    }
+                else if (is_position(e, prop))
+                {
+                    double v = load_ply(base + p, prop.type, be);
+                    if (!std::isfinite(v) || std::fabs(v) > double(FLT_MAX))
+                        return fail(where() + ": property " + prop.name + " is " +
+                                    (std::isfinite(v) ? "out of float range" : "not finite"));
+                }
+                p += n * size;
+            }
+    return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// STL: binary when the size is exactly 84 + 50 * (the count at offset 80), else ASCII if it opens
+// with "solid" (OpenMesh's own test). OpenMesh merges equal corners through an ordered map, so a
+// nan corner breaks the merge and drops triangles; ASCII facets that do not parse vanish.
+// ---------------------------------------------------------------------------------------------
+
+GuardResult guard_stl(std::string_view s)
+{
+    GuardResult r;
+    if (s.size() >= 84)
+    {
+        uint64_t n = load<uint32_t>(s.data() + 80, false);
+        if (84 + 50 * n == s.size())
+        {
+            r.binary = true;
+            for (uint64_t t = 0; t < n; ++t)
+                for (int c = 0; c < 9; ++c)
+                {
+                    float x = load<float>(s.data() + 84 + 50 * t + 12 + 4 * uint64_t(c), false);
+                    if (!std::isfinite(x))
+                        return fail("triangle " + str(t) + " has a non-finite coordinate");
+                }
+            if (n > max_count)
+                return fail("more than " + str(max_count) + " triangles");
+            r.vertices = 3 * n;
+            r.vertices_at_most = true;
+            r.faces = n;
+            return r;
+        }
+    }
+    size_t lead = 0;
+    while (lead < s.size() && is_space(s[lead]))
+        ++lead;
+    if (s.substr(lead, 5) != "solid")
+    {
+        if (s.size() < 84)
+            return fail("not an STL file (too short for binary STL and no 'solid' keyword)");
+        uint64_t n = load<uint32_t>(s.data() + 80, false);
+        return fail("not an STL file: binary STL declaring " + str(n) + " triangles needs " + str(84 + 50 * n) +
+                    " bytes, the file has " + str(uint64_t(s.size())) + ", and there is no 'solid' keyword");
+    }
+    if (has_nul(s, r.error))
+        return r;
+    Tokens t{s, 0, 1};
+    uint64_t facets = 0, corners = 0, facet_line = 0;
+    bool in_facet = false;
+    for (std::string_view w = t.next(); !w.empty(); w = t.next())
+    {
+        if (w == "facet")
+        {
+            if (in_facet)
+                return fail(at_line(t.line) + "facet inside facet (missing endfacet)");
+            in_facet = true;
+            corners = 0;
+            facet_line = t.line;
+        }
+        else if (w == "vertex")
+        {
+            if (!in_facet)
+                return fail(at_line(t.line) + "vertex outside a facet");
+            for (int c = 0; c < 3; ++c)
+            {
+                std::string_view tok = t.next();
+                double x;
+                Num n = parse_coord(tok, x);
+                if (n != Num::ok)
+                    return fail(at_line(t.line) + "facet " + str(facets) + ": " + coord_problem(n, tok));
+            }
+            ++corners;
+        }
+        else if (w == "endfacet")
+        {
+            if (!in_facet || corners != 3)
+                return fail(at_line(t.line) + "facet " + str(facets) + " has " + str(corners) +
+                            " vertices (STL facets are triangles)");
+            in_facet = false;
+            ++facets;
+        }
+        else if (w == "solid" || w == "endsolid")
+            t.skip_line(); // the solid's name
+    }
+    if (in_facet)
+        return fail("file ends inside facet " + str(facets) + " (begun on line " + str(facet_line) + ")");
+    if (facets > max_count)
+        return fail("more than " + str(max_count) + " facets");
+    r.vertices = 3 * facets;
+    r.vertices_at_most = true;
+    r.faces = facets;
+    return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// OM: a 16-byte header (magic "OM", mesh type, version, then vertex, face and edge counts) and
+// chunks. OpenMesh's face topology loop has no end-of-file test, so the counts are bounded by the
+// file size first: a position is at least 12 bytes, a face 1, an edge 6.
+// ---------------------------------------------------------------------------------------------
+
+GuardResult guard_om(std::string_view s)
+{
+    GuardResult r;
+    r.binary = true;
+    if (s.size() < 16 || s[0] != 'O' || s[1] != 'M' || (s[2] != 'T' && s[2] != 'Q' && s[2] != 'P'))
+        return fail("not an OpenMesh OM file (bad magic)");
+    uint64_t nv = load<uint32_t>(s.data() + 4, false);
+    uint64_t nf = load<uint32_t>(s.data() + 8, false);
+    uint64_t ne = load<uint32_t>(s.data() + 12, false);
+    if (nv > max_count || nf > max_count || nv * 12 + nf + ne * 6 > s.size())
+        return fail("header declares " + str(nv) + " vertices, " + str(nf) + " faces and " + str(ne) +
+                    " edges, more than the file's " + str(uint64_t(s.size())) + " bytes can hold");
+    r.vertices = nv;
+    r.faces = nf;
+    return r;
+}
+
+GuardResult guard(MeshFormat format, std::string_view bytes)
+{
+    switch (format)
+    {
+    case MeshFormat::obj: return guard_obj(bytes);
+    case MeshFormat::off: return guard_off(bytes);
+    case MeshFormat::ply: return guard_ply(bytes);
+    case MeshFormat::stl: return guard_stl(bytes);
+    case MeshFormat::om: return guard_om(bytes);
+    }
+    return fail("unknown format");
+}
+
+} // namespace hamstrip::io::detail

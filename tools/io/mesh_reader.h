@@ -1,0 +1,45 @@
+// Mesh file reader: any format OpenMesh reads (OBJ, OFF, PLY, STL, OM), delivered to the core
+// exactly as the file states it, or refused with one line naming the file and the element.
+//
+// OpenMesh does the parsing, through an importer of our own (never PolyMeshT::add_face, which
+// rewrites non-manifold faces). OpenMesh's readers are not safe on bad input, though: measured on
+// Debian 12's OpenMesh 9.0 they drop unparseable OBJ vertices and faces without a word, remove a
+// repeated vertex from an OBJ face, loop for minutes on an OFF header declaring a billion
+// elements, and deliver uninitialised indices after a bad OFF number. So every file is first
+// checked by a cheap pre-scan (mesh_guard.h) that bounds the declared counts by the file size and
+// finds malformed elements with their line, and OpenMesh's result is then compared with what the
+// pre-scan counted. Any disagreement is an error, never a silent change of the mesh.
+//
+// What reaches the core is exact in topology: the file's vertex count, its faces in file order,
+// each with its vertices in file order. Positions are the file's values rounded to float, because
+// OpenMesh's OBJ, OFF, PLY and STL readers parse into Vec3f (OM files may store doubles; those
+// arrive exact). STL has no shared vertices; OpenMesh merges equal positions, and that merged
+// mesh is what is returned. Topology (manifoldness, repeated vertices in OFF/PLY/OM faces) is
+// judged by the core, not here; a face needs at least 3 vertices and valid indices to pass.
+#pragma once
+
+#include <hamstrip/shapes.h>
+
+#include <string>
+#include <vector>
+
+namespace hamstrip::io
+{
+
+struct ReadResult
+{
+    bool ok = false;
+    std::string message; // when !ok: one line, "FILE: problem", e.g. "a.obj: line 12: face ..."
+    PolyMesh mesh;       // when ok: the file's vertices and faces
+};
+
+// Reads a mesh file; the format comes from the extension (case-insensitive). Never throws.
+// Element numbers in messages follow the file's own convention: OBJ vertex references are
+// 1-based as written; OFF, PLY, STL and OM elements are 0-based. Text formats also give the line.
+// Not thread-safe against other users of OpenMesh's IOManager and log streams (serialised here).
+ReadResult read_mesh(const std::string& filename);
+
+// The extensions read_mesh accepts, lower case without the dot: obj, off, ply, stl, om.
+const std::vector<std::string>& readable_extensions();
+
+} // namespace hamstrip::io

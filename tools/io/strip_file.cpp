@@ -1,0 +1,273 @@
+// The .strip text format (see strip_file.h): writer with std::to_chars, strict line parser.
+#include "strip_file.h"
+
+#include <cassert>
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sys/stat.h>
+
+namespace hamstrip::io
+{
+namespace
+{
+
+void append_number(std::string& out, uint64_t v)
+{
+    char buf[24];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out.append(buf, r.ptr);
+}
+
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+// One line of the text, split into its keyword and the rest.
+struct Line
+{
+    std::string_view keyword, rest;
+};
+
+class Parser
+{
+public:
+    explicit Parser(std::string_view text) : text_(text) {}
+
+    // The next line; false at the end of the text.
+    bool next(Line& l)
+    {
+        if (pos_ >= text_.size())
+            return false;
+        size_t end = text_.find('\n', pos_);
+        if (end == std::string_view::npos)
+            end = text_.size();
+        std::string_view s = text_.substr(pos_, end - pos_);
+        pos_ = end + 1;
+        ++line_;
+        if (!s.empty() && s.back() == '\r')
+            s.remove_suffix(1);
+        size_t k = 0;
+        while (k < s.size() && !is_blank(s[k]))
+            ++k;
+        l.keyword = s.substr(0, k);
+        l.rest = k < s.size() ? s.substr(k + 1) : std::string_view();
+        return true;
+    }
+    uint64_t line() const { return line_; }
+    bool at_end() const { return pos_ >= text_.size(); }
+
+    bool fail(std::string& error, const std::string& problem) const
+    {
+        error = "line " + std::to_string(line_) + ": " + problem;
+        return false;
+    }
+
+    // A line "KEYWORD value"; value a decimal integer <= max.
+    bool number_line(std::string_view keyword, uint64_t max, uint64_t& value, std::string& error)
+    {
+        Line l;
+        if (!next(l))
+            return fail(error, "file ends before the '" + std::string(keyword) + "' line");
+        if (l.keyword != keyword)
+            return fail(error, "expected '" + std::string(keyword) + "', found '" + printable(l.keyword) + "'");
+        std::string_view v = trim(l.rest);
+        auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), value);
+        if (v.empty() || p != v.data() + v.size() || ec != std::errc() || value > max)
+            return fail(error, "bad " + std::string(keyword) + " value '" + printable(v) + "'");
+        return true;
+    }
+
+    // A line "KEYWORD i_0 i_1 ..." of indices < bound; expected < 0 means any count.
+    bool index_line(std::string_view keyword, int64_t expected, uint64_t bound, std::vector<uint32_t>& out,
+                    std::string& error)
+    {
+        Line l;
+        if (!next(l))
+            return fail(error, "file ends before the '" + std::string(keyword) + "' line");
+        if (l.keyword != keyword)
+            return fail(error, "expected '" + std::string(keyword) + "', found '" + printable(l.keyword) + "'");
+        // Each index takes at least two characters: the count cannot exceed what the line holds.
+        if (expected >= 0 && uint64_t(expected) > (l.rest.size() + 1) / 2)
+            return fail(error, std::string(keyword) + " should hold " + std::to_string(expected) +
+                                   " indices, but the line is only " + std::to_string(l.rest.size()) + " characters");
+        out.clear();
+        out.reserve(expected >= 0 ? size_t(expected) : (l.rest.size() + 1) / 2);
+        const char* p = l.rest.data();
+        const char* end = p + l.rest.size();
+        while (true)
+        {
+            while (p < end && is_blank(*p))
+                ++p;
+            if (p == end)
+                break;
+            uint64_t v = 0;
+            auto [q, ec] = std::from_chars(p, end, v);
+            if (q == p || (q < end && !is_blank(*q)))
+            {
+                const char* t = p;
+                while (t < end && !is_blank(*t))
+                    ++t;
+                return fail(error, std::string(keyword) + " entry " + std::to_string(out.size()) + ": '" +
+                                       printable(std::string_view(p, size_t(t - p))) + "' is not an index");
+            }
+            if (ec != std::errc() || v >= bound)
+                return fail(error, std::string(keyword) + " entry " + std::to_string(out.size()) + ": index " +
+                                       printable(std::string_view(p, size_t(q - p))) + " out of range (" +
+                                       std::to_string(bound) + " vertices)");
+            out.push_back(uint32_t(v));
+            p = q;
+        }
+        if (expected >= 0 && out.size() != uint64_t(expected))
+            return fail(error, std::string(keyword) + " has " + std::to_string(out.size()) + " indices, expected " +
+                                   std::to_string(expected));
+        return true;
+    }
+
+    static std::string_view trim(std::string_view s)
+    {
+        while (!s.empty() && is_blank(s.front()))
+            s.remove_prefix(1);
+        while (!s.empty() && is_blank(s.back()))
+            s.remove_suffix(1);
+        return s;
+    }
+    // A fragment quoted in a message: shortened, control bytes masked.
+    static std::string printable(std::string_view s)
+    {
+        std::string out;
+        for (char c : s.substr(0, 40))
+            out += (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) ? '?' : c;
+        if (s.size() > 40)
+            out += "...";
+        return out;
+    }
+
+private:
+    std::string_view text_;
+    size_t pos_ = 0;
+    uint64_t line_ = 0;
+};
+
+} // namespace
+
+std::string format_strip(const StripFile& s)
+{
+    assert(s.generalized.size() >= 3 && s.swaps.size() + 3 == s.generalized.size());
+    const uint64_t t = s.generalized.size() - 2;
+    std::string out;
+    out.reserve(80 + 11 * (s.generalized.size() + s.gl.size()) + s.swaps.size());
+    out += "hamstrip-strip 1\nvertices ";
+    append_number(out, s.num_vertices);
+    out += "\ntriangles ";
+    append_number(out, t);
+    out += s.closed ? "\nclosed 1\ngeneralized" : "\nclosed 0\ngeneralized";
+    for (uint32_t g : s.generalized)
+    {
+        out += ' ';
+        append_number(out, g);
+    }
+    out += "\nswaps ";
+    for (uint8_t b : s.swaps)
+    {
+        assert(b <= 1);
+        out += b ? '1' : '0';
+    }
+    out += "\ngl";
+    for (uint32_t j : s.gl)
+    {
+        out += ' ';
+        append_number(out, j);
+    }
+    out += '\n';
+    return out;
+}
+
+bool parse_strip(std::string_view text, StripFile& out, std::string& error)
+{
+    out = StripFile();
+    Parser p(text);
+    Line l;
+    if (!p.next(l))
+        return p.fail(error, "empty file, expected 'hamstrip-strip 1'");
+    if (l.keyword != "hamstrip-strip")
+        return p.fail(error, "not a .strip file (expected 'hamstrip-strip 1', found '" + Parser::printable(l.keyword) + "')");
+    if (Parser::trim(l.rest) != "1")
+        return p.fail(error, "unsupported .strip version '" + Parser::printable(Parser::trim(l.rest)) + "' (this reader knows 1)");
+
+    uint64_t v = 0, t = 0, closed = 0;
+    if (!p.number_line("vertices", 0xffffffffu, v, error))
+        return false;
+    if (!p.number_line("triangles", 0xfffffffdu, t, error))
+        return false;
+    if (t == 0)
+        return p.fail(error, "a strip has at least one triangle");
+    if (!p.number_line("closed", 1, closed, error))
+        return false;
+    if (!p.index_line("generalized", int64_t(t + 2), v, out.generalized, error))
+        return false;
+
+    if (!p.next(l))
+        return p.fail(error, "file ends before the 'swaps' line");
+    if (l.keyword != "swaps")
+        return p.fail(error, "expected 'swaps', found '" + Parser::printable(l.keyword) + "'");
+    std::string_view bits = Parser::trim(l.rest);
+    if (bits.size() != t - 1)
+        return p.fail(error, "swaps has " + std::to_string(bits.size()) + " bits, expected " + std::to_string(t - 1));
+    out.swaps.resize(bits.size());
+    for (size_t i = 0; i < bits.size(); ++i)
+    {
+        if (bits[i] != '0' && bits[i] != '1')
+            return p.fail(error, "swap " + std::to_string(i + 1) + " is '" + Parser::printable(bits.substr(i, 1)) +
+                                     "', not 0 or 1");
+        out.swaps[i] = uint8_t(bits[i] - '0');
+    }
+
+    if (!p.index_line("gl", -1, v, out.gl, error))
+        return false;
+    while (p.next(l))
+        if (!l.keyword.empty() || !Parser::trim(l.rest).empty())
+            return p.fail(error, "unexpected text after the 'gl' line");
+    out.num_vertices = uint32_t(v);
+    out.closed = closed == 1;
+    return true;
+}
+
+bool read_strip_file(const std::string& path, StripFile& out, std::string& error)
+{
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+    {
+        error = path + ": is a directory, not a .strip file";
+        return false;
+    }
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f)
+    {
+        error = path + ": " + (errno == ENOENT ? std::string("no such file") : std::string("cannot open (") + std::strerror(errno) + ")");
+        return false;
+    }
+    std::string text;
+    struct stat st{};
+    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode))
+        text.reserve(size_t(st.st_size));
+    char buf[1 << 16];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
+        text.append(buf, n);
+    const bool bad = std::ferror(f) != 0;
+    std::fclose(f);
+    if (bad)
+    {
+        error = path + ": read error";
+        return false;
+    }
+    if (!parse_strip(text, out, error))
+    {
+        error = path + ": " + error;
+        return false;
+    }
+    return true;
+}
+
+} // namespace hamstrip::io
