@@ -64,8 +64,8 @@ struct RefineOptions
     BoundaryRule boundary = BoundaryRule::edge_and_corner;
 
     // Refuse, before refining, a request whose last level would have more faces than this.
-    // Peak memory is roughly 190 bytes per final face (about 330 with limit_positions):
-    // the refiner plus this hierarchy's arrays. Independent of this option, OpenSubdiv's int
+    // Peak memory is about 200 bytes per final face, 360 with limit_positions (the refiner
+    // plus this hierarchy's arrays; measured on a 4M-face torus), so the default allows ~10 GB. Independent of this option, OpenSubdiv's int
     // indices cap the last level at 2^29 - 1 faces (4 face-vertices each).
     uint64_t max_faces = 50'000'000;
 
