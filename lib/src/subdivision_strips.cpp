@@ -1,0 +1,209 @@
+// Strips on Catmull-Clark levels (paper, sec. 9, figure 16): fine diagonals inherited from the
+// coarse level, cycles rejoined by flipping a restricted set of faces, and the pass-span metric.
+//
+// Why the paper's construction is valid but not local (docs/subdivision.md): a coarse
+// triangle holds exactly one non-inherited child. With the parallel diagonal both fine strands
+// pass straight through it; with the orthogonal one the fine strip turns back (a U-turn) at both
+// of the coarse triangle's marching edges. Flipping only non-inherited children therefore ends
+// with exactly one U-turn, and a strip with one U-turn runs once round the coarse strip on one
+// strand and back on the other: every coarse triangle is passed twice, about T/2 apart.
+#include "hamstrip/subdivision.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace hamstrip
+{
+
+const char* fine_strategy_name(FineStrategy s)
+{
+    switch (s)
+    {
+    case FineStrategy::parallel: return "parallel";
+    case FineStrategy::orthogonal: return "orthogonal";
+    case FineStrategy::hier: return "hier";
+    case FineStrategy::fresh: return "fresh";
+    case FineStrategy::native: return "native";
+    }
+    return "unknown";
+}
+
+bool parse_fine_strategy(const std::string& name, FineStrategy& out)
+{
+    for (FineStrategy s : {FineStrategy::parallel, FineStrategy::orthogonal, FineStrategy::hier, FineStrategy::fresh,
+                           FineStrategy::native})
+        if (name == fine_strategy_name(s))
+        {
+            out = s;
+            return true;
+        }
+    return false;
+}
+
+namespace
+{
+
+// Slot of child c relative to its parent's diagonal: 0 and 2 lie on the coarse diagonal
+// (inherited), 1 and 3 do not.
+inline uint32_t relative_slot(uint32_t c, std::span<const uint8_t> coarse_bits)
+{
+    return ((c & 3u) - coarse_bits[c >> 2]) & 3u;
+}
+
+// JoinCycles over S, widened to every face if S does not suffice (never a broken strip).
+void join(const QuadMesh& mesh, LevelSplit& out, const std::vector<uint32_t>& S)
+{
+    out.flip_candidates = uint32_t(S.size());
+    out.split = hamiltonian_split(mesh, out.bits, S);
+    if (out.split.cycles_after_join > 1)
+    {
+        const SplitStats more = hamiltonian_split(mesh, out.bits);
+        out.widened = mesh.num_faces() - out.flip_candidates;
+        out.split.flips += more.flips;
+        out.split.cycles_after_join = more.cycles_after_join;
+    }
+}
+
+void count_inheritance(LevelSplit& out, std::span<const uint8_t> coarse_bits)
+{
+    const uint32_t nf = uint32_t(out.bits.size());
+    out.inherited = out.inherited_kept = out.u_turns = 0;
+    for (uint32_t c = 0; c < nf; ++c)
+    {
+        const uint8_t d = coarse_bits[c >> 2];
+        if ((relative_slot(c, coarse_bits) & 1u) == 0)
+        {
+            ++out.inherited;
+            out.inherited_kept += out.bits[c] == d;
+        }
+        else
+            out.u_turns += out.bits[c] != d;
+    }
+}
+
+} // namespace
+
+LevelSplit split_base_level(const QuadMesh& mesh, std::vector<uint8_t> base)
+{
+    assert(base.size() == mesh.num_faces());
+    LevelSplit out;
+    out.bits = std::move(base);
+    out.flip_candidates = mesh.num_faces();
+    out.split = hamiltonian_split(mesh, out.bits);
+    return out;
+}
+
+LevelSplit split_fine_level(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, FineStrategy strategy,
+                            std::span<const uint8_t> base)
+{
+    const uint32_t nf = fine.num_faces();
+    assert(nf == 4 * coarse_bits.size());
+    LevelSplit out;
+    out.bits.resize(nf);
+    std::vector<uint32_t> S;
+    switch (strategy)
+    {
+    case FineStrategy::parallel:
+    case FineStrategy::orthogonal:
+    {
+        // Sec. 9: inherited children keep d; the others take d (parallel) or 1-d (orthogonal).
+        // Only the non-inherited children may flip: each coarse triangle holds exactly one.
+        const uint8_t other = strategy == FineStrategy::orthogonal ? 1 : 0;
+        S.reserve(nf / 2);
+        for (uint32_t c = 0; c < nf; ++c)
+        {
+            const uint8_t d = coarse_bits[c >> 2];
+            const bool inherited = (relative_slot(c, coarse_bits) & 1u) == 0;
+            out.bits[c] = inherited ? d : uint8_t(d ^ other);
+            if (!inherited) S.push_back(c);
+        }
+        join(fine, out, S);
+        break;
+    }
+    case FineStrategy::native:
+        std::fill(out.bits.begin(), out.bits.end(), uint8_t(0));
+        out.flip_candidates = nf;
+        out.split = hamiltonian_split(fine, out.bits);
+        break;
+    case FineStrategy::fresh:
+        assert(base.size() == nf);
+        out.bits.assign(base.begin(), base.end());
+        out.flip_candidates = nf;
+        out.split = hamiltonian_split(fine, out.bits);
+        break;
+    case FineStrategy::hier:
+    {
+        // Start from the inherited diagonals (parallel in the non-inherited children) and steer
+        // them towards the fine-level target `base`: a child is flipped only where the target
+        // disagrees with what it inherited. The join then flips only non-inherited children and
+        // the children that were steered, so inherited diagonals the target agrees with are
+        // never touched. docs/subdivision.md explains why a local target keeps most of them.
+        assert(base.size() == nf);
+        for (uint32_t c = 0; c < nf; ++c)
+        {
+            const uint8_t d = coarse_bits[c >> 2];
+            const bool inherited = (relative_slot(c, coarse_bits) & 1u) == 0;
+            out.bits[c] = base[c];
+            if (!inherited || base[c] != d) S.push_back(c);
+        }
+        join(fine, out, S);
+        break;
+    }
+    }
+    count_inheritance(out, coarse_bits);
+    return out;
+}
+
+uint32_t coarse_triangle_of(uint32_t fine_triangle, std::span<const uint8_t> coarse_bits,
+                            std::span<const uint8_t> fine_bits)
+{
+    (void)fine_bits; // the assignment depends on the fine bit only through the convention below
+    const uint32_t c = fine_triangle >> 1, f = c >> 2;
+    switch (relative_slot(c, coarse_bits))
+    {
+    case 1: return 2 * f;     // child d+1 lies in coarse triangle 0 (it holds corner p_{d+1})
+    case 3: return 2 * f + 1; // child d+3 lies in coarse triangle 1
+    default:
+        // Children d and d+2 are cut by the coarse diagonal: with the inherited bit, fine triangle
+        // t lies in coarse triangle t (both children; see the rotation rule in subdivision.h).
+        return 2 * f + (fine_triangle & 1u);
+    }
+}
+
+PassSpan pass_span(const Strip& fine_strip, std::span<const uint8_t> coarse_bits, std::span<const uint8_t> fine_bits)
+{
+    const uint32_t T = fine_strip.num_triangles();
+    const uint32_t nct = uint32_t(coarse_bits.size() * 2);
+    assert(T == 4 * nct);
+    // Each coarse triangle holds exactly 4 fine triangles (1 + 1 + 2 children halves).
+    std::vector<uint32_t> pos(size_t(4) * nct), fill(nct, 0);
+    for (uint32_t i = 0; i < T; ++i)
+    {
+        const uint32_t ct = coarse_triangle_of(fine_strip.triangle_ids[i], coarse_bits, fine_bits);
+        pos[4 * size_t(ct) + fill[ct]++] = i; // positions arrive in increasing order
+    }
+    std::vector<uint32_t> spans(nct);
+    for (uint32_t ct = 0; ct < nct; ++ct)
+    {
+        const uint32_t* p = pos.data() + 4 * size_t(ct);
+        // The shortest cyclic window holding all four: the cycle minus its largest gap.
+        uint32_t gap = T - p[3] + p[0];
+        for (int j = 0; j < 3; ++j)
+            gap = std::max(gap, p[j + 1] - p[j]);
+        spans[ct] = T - gap;
+    }
+    std::sort(spans.begin(), spans.end());
+    auto pct = [&](double q) {
+        const size_t i = size_t(std::ceil(q * double(spans.size()))) - 1;
+        return double(spans[std::min(i, spans.size() - 1)]);
+    };
+    PassSpan s;
+    s.median = pct(0.5);
+    s.p75 = pct(0.75);
+    s.p95 = pct(0.95);
+    s.max = double(spans.back());
+    return s;
+}
+
+} // namespace hamstrip
