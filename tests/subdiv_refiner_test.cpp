@@ -97,6 +97,27 @@ PolyMesh klein_cage(uint32_t n, uint32_t m)
     return k;
 }
 
+// A bipyramid whose two apexes have 70000 faces each: valid topology that OpenSubdiv refuses
+// (its local indices are 16-bit), after seconds of work; refine_uniform refuses it up front.
+PolyMesh high_valence_bipyramid()
+{
+    PolyMesh c;
+    const uint32_t n = 70000;
+    for (uint32_t i = 0; i < n; ++i)
+    {
+        const double a = 2.0 * 3.141592653589793 * i / n;
+        c.positions.insert(c.positions.end(), {std::cos(a), std::sin(a), 0});
+    }
+    c.positions.insert(c.positions.end(), {0, 0, 1, 0, 0, -1});
+    for (uint32_t i = 0; i < n; ++i)
+    {
+        const uint32_t j = (i + 1) % n;
+        c.face_sizes.insert(c.face_sizes.end(), {3, 3});
+        c.indices.insert(c.indices.end(), {n, i, j, n + 1, j, i});
+    }
+    return c;
+}
+
 uint32_t sum_of_sizes(const PolyMesh& m)
 {
     uint32_t s = 0;
@@ -476,28 +497,27 @@ TEST_CASE("refine_uniform: both boundary rules agree on a closed cage", "[subdiv
 
 TEST_CASE("refine_uniform: concurrent calls", "[subdiv]")
 {
-    // Separate refiners, and OpenSubdiv messages routed per thread.
+    // Separate refiners, each thread getting its own result and its own error.
     RefineOptions o;
     o.levels = 4;
     o.limit_positions = true;
     Hierarchy reference;
     REQUIRE(refine_uniform(cube_cage(), o, reference) == "");
+    const PolyMesh refused = high_valence_bipyramid();
     std::vector<Hierarchy> results(4);
     std::vector<std::string> errors(8);
     std::vector<std::thread> threads;
     for (size_t t = 0; t < 4; ++t)
         threads.emplace_back([&, t] {
             errors[t] = refine_uniform(cube_cage(), o, results[t]);
-            PolyMesh bad = cube_cage();
-            bad.indices[3] = 8;
             Hierarchy h;
-            errors[4 + t] = refine_uniform(bad, o, h);
+            errors[4 + t] = refine_uniform(refused, RefineOptions{}, h);
         });
     for (std::thread& t : threads) t.join();
     for (size_t t = 0; t < 4; ++t)
     {
         CHECK(errors[t] == "");
-        CHECK(errors[4 + t] != "");
+        CHECK_THAT(errors[4 + t], Catch::Contains("65535"));
         CHECK(results[t].levels.back().positions == reference.levels.back().positions);
         CHECK(results[t].levels.back().limit_positions == reference.levels.back().limit_positions);
     }
@@ -670,30 +690,18 @@ TEST_CASE("refine_uniform: bad cages", "[subdiv]")
         for (uint32_t i = n; i-- > 0;) c.indices.push_back(i);
         CHECK_THAT(refine_error(c), Catch::Contains("65535"));
     }
-    SECTION("vertex valence over OpenSubdiv's limit: OpenSubdiv's own error is returned")
+    SECTION("vertex valence over OpenSubdiv's 16-bit limit")
     {
-        // A bipyramid whose two apexes have 70000 faces each: refused by OpenSubdiv, whose message
-        // must come back as the error (and not be printed).
-        PolyMesh c;
-        const uint32_t n = 70000;
-        for (uint32_t i = 0; i < n; ++i)
-        {
-            const double a = 2.0 * 3.141592653589793 * i / n;
-            c.positions.insert(c.positions.end(), {std::cos(a), std::sin(a), 0});
-        }
-        c.positions.insert(c.positions.end(), {0, 0, 1, 0, 0, -1});
-        for (uint32_t i = 0; i < n; ++i)
-        {
-            const uint32_t j = (i + 1) % n;
-            c.face_sizes.insert(c.face_sizes.end(), {3, 3});
-            c.indices.insert(c.indices.end(), {n, i, j, n + 1, j, i});
-        }
         RefineOptions o;
         o.levels = 1;
-        const std::string e = refine_error(c, o);
-        CHECK_THAT(e, Catch::StartsWith("OpenSubdiv") && Catch::Contains("65535"));
+        CHECK_THAT(refine_error(high_valence_bipyramid(), o),
+                   Catch::Contains("vertex 70000 is on more than 65535 faces"));
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Limit positions
+// ---------------------------------------------------------------------------------------------
 
 TEST_CASE("refine_uniform: limit positions at a valence-2 vertex depend on the level", "[subdiv]")
 {

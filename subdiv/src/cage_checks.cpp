@@ -8,7 +8,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <span>
+#include <vector>
 
 namespace hamstrip::subdiv::detail
 {
@@ -72,6 +72,15 @@ std::string check_cage(const PolyMesh& cage)
 
     const Diagnostic d = validate_polygon_mesh(cage.num_vertices(), cage.face_sizes, cage.indices);
     if (!d.ok()) return "invalid cage: " + d.message();
+
+    // OpenSubdiv refuses a vertex on more faces than its 16-bit local indices can count, but
+    // only after spending time quadratic in that valence (seconds at 70000): count them first.
+    // The indices are in range now.
+    std::vector<uint32_t> valence(cage.num_vertices(), 0);
+    for (const uint32_t v : cage.indices)
+        if (++valence[v] > osd_valence_limit)
+            return "cage vertex " + std::to_string(v) + " is on more than " +
+                   std::to_string(osd_valence_limit) + " faces, OpenSubdiv's limit";
 
     // OpenSubdiv would propagate a NaN or infinity into every level around it.
     for (size_t i = 0; i < cage.positions.size(); ++i)

@@ -15,8 +15,8 @@ namespace hamstrip::subdiv::detail
 // max_faces guard and the int range of the last level. Cheap; nothing is allocated.
 std::string check_request(const PolyMesh& cage, const RefineOptions& options);
 
-// Everything OpenSubdiv would accept silently or crash on: array sizes, its int and 16-bit
-// limits, hamstrip::validate_polygon_mesh, finite positions. After this, the cage's arrays may be
+// Everything OpenSubdiv would accept silently, crash on or refuse: array sizes, its int limits
+// and 16-bit face sizes and valences, hamstrip::validate_polygon_mesh, finite positions. After this, the cage's arrays may be
 // handed to Far::TopologyDescriptor as they are.
 std::string check_cage(const PolyMesh& cage);
 

@@ -85,7 +85,7 @@ MessageCapture::~MessageCapture() { t_capture = outer_; }
 std::vector<std::string> MessageCapture::take_warnings()
 {
     if (dropped_warnings_ > 0)
-        warnings_.push_back("(" + std::to_string(dropped_warnings_) + " more OpenSubdiv warnings dropped)");
+        warnings_.push_back(std::to_string(dropped_warnings_) + " more OpenSubdiv warnings dropped");
     dropped_warnings_ = 0;
     return std::exchange(warnings_, {});
 }

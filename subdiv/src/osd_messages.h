@@ -13,6 +13,10 @@ namespace hamstrip::subdiv::detail
 // printf (stdout). The first capture installs hamstrip's callbacks, once per process; they hand
 // each message to the innermost capture of the calling thread (OpenSubdiv calls them
 // synchronously from the failing function) and to stderr when the thread has none.
+//
+// The cage checks pre-empt every error TopologyRefinerFactory::Create is known to raise (no
+// vertices or faces, face size or valence over 65535), so on a checked cage this is a safety
+// net: whatever OpenSubdiv might still report becomes refine_uniform()'s error, never output.
 class MessageCapture
 {
 public:
