@@ -123,10 +123,12 @@ TEST_CASE("validate_polygon_mesh: accepts mixed cages, refuses what quads refuse
     const std::vector<uint32_t> idx = {0, 3, 2, 1, 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4};
     CHECK(validate_polygon_mesh(5, sizes, idx).ok());
     CHECK(build(5, sizes, idx).status == Status::not_quad);
-    std::vector<uint32_t> open(idx.begin(), idx.end() - 3);
-    CHECK(validate_polygon_mesh(5, {4, 3, 3, 3}, open).status == Status::boundary_edge);
-    CHECK(validate_polygon_mesh(5, {4, 3, 3, 3, 2}, std::vector<uint32_t>(idx.begin(), idx.end() - 1)).status ==
-          Status::degenerate_face);
+    const std::vector<uint32_t> open(idx.begin(), idx.end() - 3), open_sizes = {4, 3, 3, 3};
+    CHECK(validate_polygon_mesh(5, open_sizes, open).status == Status::boundary_edge);
+    const std::vector<uint32_t> two_gon(idx.begin(), idx.end() - 1), two_gon_sizes = {4, 3, 3, 3, 2};
+    const Diagnostic d = validate_polygon_mesh(5, two_gon_sizes, two_gon);
+    CHECK(d.status == Status::degenerate_face);
+    CHECK(d.face == 4);
 }
 
 TEST_CASE("analyze_mesh: tori, Klein bottles, cubes and genus-g surfaces", "[connectivity]")

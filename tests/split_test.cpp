@@ -2,6 +2,8 @@
 // triangles, each quad covered by its two halves, flips = cycles - 1 (paper, sec. 4-5).
 #include "test_support.h"
 
+#include <io/mesh_reader.h>
+
 using namespace hamstrip;
 
 TEST_CASE("hamiltonian_split: every n x m torus, 3 <= n, m <= 12", "[split]")
@@ -91,4 +93,19 @@ TEST_CASE("extract_strip: GL strip indices are T + 2 + swaps", "[split]")
     Strip strip;
     test::split_and_check(mesh, test::random_bits(mesh.num_faces(), 3), &strip);
     CHECK(strip.gl.size() == size_t(strip.num_triangles()) + 2 + strip.num_swaps());
+}
+
+TEST_CASE("hamiltonian_split: every mesh of ../shared/models/closed_quad", "[split][shared]")
+{
+    const auto files = test::shared_models("closed_quad");
+    for (const auto& path : files)
+    {
+        INFO(path.string());
+        const hamstrip::io::ReadResult r = hamstrip::io::read_mesh(path.string());
+        INFO(r.message);
+        REQUIRE(r.ok);
+        const QuadMesh mesh = test::quad_mesh(r.mesh);
+        for (uint64_t seed = 0; seed < 5; ++seed)
+            test::split_and_check(mesh, random_diagonals(mesh.num_faces(), seed));
+    }
 }
