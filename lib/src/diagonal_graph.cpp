@@ -1,0 +1,185 @@
+// The diagonal graph of a quad mesh (paper, sec. 6): components of the chosen diagonals D,
+// spanning forests with at most one diagonal per face (figure 10), the set S they leave out,
+// and the 2-colourable construction of sec. 6.3 that needs no flip at all.
+#include "hamstrip/strategies.h"
+#include "union_find.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace hamstrip
+{
+namespace
+{
+
+uint32_t diagonal_end(const QuadMesh& mesh, uint32_t d, uint32_t which)
+{
+    const uint32_t f = d >> 1, b = d & 1u;
+    return mesh.corners[4 * f + ((b + 2 * which) & 3u)];
+}
+
+std::vector<uint8_t> used_vertices(const QuadMesh& mesh)
+{
+    std::vector<uint8_t> used(mesh.num_vertices, 0);
+    for (uint32_t v : mesh.corners)
+        used[v] = 1;
+    return used;
+}
+
+// Diagonal indices 0..n-1 in increasing key order, stable (ties keep index order): two LSD
+// passes of 16 bits, linear in n.
+std::vector<uint32_t> sorted_by_key(std::span<const uint32_t> keys)
+{
+    const size_t n = keys.size();
+    std::vector<uint32_t> a(n), b(n);
+    for (uint32_t i = 0; i < n; ++i)
+        a[i] = i;
+    std::vector<uint32_t> count(65537);
+    for (uint32_t shift : {0u, 16u})
+    {
+        std::fill(count.begin(), count.end(), 0u);
+        for (uint32_t i : a)
+            ++count[((keys[i] >> shift) & 0xffffu) + 1];
+        for (size_t k = 1; k < count.size(); ++k)
+            count[k] += count[k - 1];
+        for (uint32_t i : a)
+            b[count[(keys[i] >> shift) & 0xffffu]++] = i;
+        a.swap(b);
+    }
+    return a;
+}
+
+// Kruskal with the one-diagonal-per-face rule (figure 10), over diagonals in `order`
+// (diagonals of faces already holding one are skipped).
+void greedy_forest(const QuadMesh& mesh, std::span<const uint32_t> order, DiagonalForest& out,
+                   detail::UnionFind& trees)
+{
+    for (uint32_t d : order)
+    {
+        const uint32_t f = d >> 1;
+        if (out.in_forest[f]) continue;
+        if (trees.join(diagonal_end(mesh, d, 0), diagonal_end(mesh, d, 1)))
+        {
+            out.in_forest[f] = 1;
+            out.bits[f] = uint8_t(d & 1u);
+        }
+    }
+}
+
+} // namespace
+
+uint32_t used_vertex_count(const QuadMesh& mesh)
+{
+    const std::vector<uint8_t> used = used_vertices(mesh);
+    return uint32_t(std::count(used.begin(), used.end(), uint8_t(1)));
+}
+
+uint32_t diagonal_components(const QuadMesh& mesh, std::span<const uint8_t> bits)
+{
+    assert(bits.size() == mesh.num_faces());
+    detail::UnionFind uf(mesh.num_vertices);
+    for (uint32_t f = 0, nf = mesh.num_faces(); f < nf; ++f)
+    {
+        const uint32_t d = 2 * f + (bits[f] & 1u);
+        uf.join(diagonal_end(mesh, d, 0), diagonal_end(mesh, d, 1));
+    }
+    // Unreferenced vertices are singleton sets that are not part of D.
+    return uf.sets() - (mesh.num_vertices - used_vertex_count(mesh));
+}
+
+uint32_t min_flip_set_size(const QuadMesh& mesh)
+{
+    const uint32_t c = two_coloring(mesh).empty() ? 1u : 2u;
+    // F >= V - C always: D of any Hamiltonian split is C trees plus F - V + C extra edges.
+    return c + mesh.num_faces() - used_vertex_count(mesh);
+}
+
+namespace
+{
+
+// spanning_forest for a known C (`want`), so that callers that already coloured the mesh do
+// not colour it again.
+DiagonalForest keyed_forest(const QuadMesh& mesh, std::span<const uint32_t> keys, uint32_t want)
+{
+    const uint32_t nf = mesh.num_faces(), nd = 2 * nf;
+    assert(keys.empty() || keys.size() == nd);
+    DiagonalForest out;
+    out.bits.assign(nf, 0);
+    out.in_forest.assign(nf, 0);
+
+    std::vector<uint32_t> order;
+    if (keys.empty())
+    {
+        order.resize(nd);
+        for (uint32_t d = 0; d < nd; ++d)
+            order[d] = d;
+    }
+    else
+        order = sorted_by_key(keys);
+
+    const uint32_t unused = mesh.num_vertices - used_vertex_count(mesh);
+    detail::UnionFind trees(mesh.num_vertices);
+    greedy_forest(mesh, order, out, trees);
+
+    if (trees.sets() - unused > want)
+    {
+        // Greedy is not guaranteed to reach C trees: taking one diagonal of a face forbids the
+        // other, which a later join may have needed (this is matroid intersection, not plain
+        // Kruskal). Repair from a split known to be Hamiltonian: its D has exactly C components
+        // with one diagonal per face (sec. 6.1), so a spanning forest of D, offered in the same
+        // key order, has C trees. Only the faces JoinCycles flipped differ from the greedy bits.
+        std::vector<uint8_t> bits = out.bits;
+        for (uint32_t f = 0; f < nf; ++f)
+            if (!out.in_forest[f]) bits[f] = keys.empty() ? 1 : uint8_t(keys[2 * f + 1] >= keys[2 * f] ? 1 : 0);
+        hamiltonian_split(mesh, bits);
+        std::vector<uint32_t> in_d;
+        in_d.reserve(nf);
+        for (uint32_t d : order)
+            if ((d & 1u) == bits[d >> 1]) in_d.push_back(d);
+        std::fill(out.in_forest.begin(), out.in_forest.end(), uint8_t(0));
+        detail::UnionFind fresh(mesh.num_vertices);
+        greedy_forest(mesh, in_d, out, fresh);
+        trees = std::move(fresh);
+    }
+    out.trees = trees.sets() - unused;
+
+    for (uint32_t f = 0; f < nf; ++f)
+        if (!out.in_forest[f])
+        {
+            out.left_out.push_back(f);
+            out.bits[f] = keys.empty() ? 1 : uint8_t(keys[2 * f + 1] >= keys[2 * f] ? 1 : 0);
+        }
+    return out;
+}
+
+} // namespace
+
+DiagonalForest spanning_forest(const QuadMesh& mesh, std::span<const uint32_t> keys)
+{
+    return keyed_forest(mesh, keys, two_coloring(mesh).empty() ? 1u : 2u);
+}
+
+std::vector<uint8_t> two_colorable_split(const QuadMesh& mesh, std::span<const uint32_t> keys)
+{
+    const std::vector<uint8_t> colour = two_coloring(mesh);
+    if (colour.empty()) return {};
+    const uint32_t nf = mesh.num_faces();
+    // Sec. 6.3: every face has one red (colour 0) and one black diagonal. Offering all red
+    // diagonals before any black one builds a red spanning tree first; any red spanning tree
+    // leaves, in the other faces, black diagonals that connect all black vertices, so the
+    // black tree always completes and the forest has exactly two trees. Faces of S then take
+    // their black diagonal: cutting along the red tree leaves one boundary cycle that every
+    // triangle touches, so the split is one cycle with no flip.
+    std::vector<uint32_t> phased(2 * size_t(nf));
+    for (uint32_t d = 0; d < 2 * nf; ++d)
+    {
+        const uint32_t black = colour[diagonal_end(mesh, d, 0)];
+        const uint32_t base = keys.empty() ? d : keys[d];
+        phased[d] = (black << 31) | (base & 0x7fffffffu);
+    }
+    DiagonalForest forest = keyed_forest(mesh, phased, 2);
+    // spanning_forest gives a left-out face its larger-keyed diagonal, which is the black one.
+    return std::move(forest.bits);
+}
+
+} // namespace hamstrip
