@@ -26,8 +26,8 @@
 using hamstrip::PolyMesh;
 using hamstrip::subdiv::Hierarchy;
 using hamstrip::subdiv::Level;
-using hamstrip::subdiv::RefineOptions;
 using hamstrip::subdiv::refine_uniform;
+using hamstrip::subdiv::RefineOptions;
 
 namespace
 {
@@ -39,8 +39,7 @@ namespace
 PolyMesh cube_cage()
 {
     PolyMesh m;
-    m.positions = {-1, -1, -1, 1, -1, -1, 1, 1, -1, -1, 1, -1,
-                   -1, -1, 1,  1, -1, 1,  1, 1, 1,  -1, 1, 1};
+    m.positions = {-1, -1, -1, 1, -1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, 1, 1, -1, 1, 1};
     m.face_sizes = {4, 4, 4, 4, 4, 4};
     m.indices = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4, 1, 2, 6, 5, 2, 3, 7, 6, 3, 0, 4, 7};
     return m;
@@ -84,9 +83,7 @@ PolyMesh klein_cage(uint32_t n, uint32_t m)
         for (uint32_t j = 0; j < m; ++j)
             k.positions.insert(k.positions.end(), {double(i), double(j), double((i * j) % 3)});
     // Crossing the seam i = n-1 -> 0 reflects j.
-    auto vertex = [&](uint32_t i, uint32_t j) {
-        return i == n ? 0 * m + (m - j % m) % m : i * m + j % m;
-    };
+    auto vertex = [&](uint32_t i, uint32_t j) { return i == n ? 0 * m + (m - j % m) % m : i * m + j % m; };
     for (uint32_t i = 0; i < n; ++i)
         for (uint32_t j = 0; j < m; ++j)
         {
@@ -121,7 +118,8 @@ PolyMesh high_valence_bipyramid()
 uint32_t sum_of_sizes(const PolyMesh& m)
 {
     uint32_t s = 0;
-    for (uint32_t n : m.face_sizes) s += n;
+    for (uint32_t n : m.face_sizes)
+        s += n;
     return s;
 }
 
@@ -187,7 +185,8 @@ std::string check_step(const Level& P, const Level& C, bool smooth)
     const std::vector<uint32_t> sizes = sizes_of(P);
     const uint32_t nv = P.num_vertices, nf = uint32_t(sizes.size());
     uint64_t corners = 0;
-    for (uint32_t n : sizes) corners += n;
+    for (uint32_t n : sizes)
+        corners += n;
     if (!C.all_quads()) return "level " + std::to_string(C.level) + " is not all quads";
     if (C.num_faces() != corners) return "face count " + std::to_string(C.num_faces());
     if (C.indices.size() != 4 * size_t(C.num_faces())) return "index count";
@@ -208,12 +207,13 @@ std::string check_step(const Level& P, const Level& C, bool smooth)
         {
             const uint32_t c = offset + k;
             if (C.parent(c) != f || C.slot(c) != k)
-                return "face " + std::to_string(c) + " has parent " + std::to_string(C.parent(c)) +
-                       " slot " + std::to_string(C.slot(c)) + ", expected " + std::to_string(f) +
-                       " slot " + std::to_string(k);
+                return "face " + std::to_string(c) + " has parent " + std::to_string(C.parent(c)) + " slot " +
+                       std::to_string(C.slot(c)) + ", expected " + std::to_string(f) + " slot " +
+                       std::to_string(k);
             if (P.all_quads() && (c >> 2 != f || (c & 3) != k)) return "c != 4f + k";
             const uint32_t rotation = n == 4 ? k : 0;
-            for (uint32_t j = 0; j < 4; ++j) q[k][j] = C.indices[4 * size_t(c) + ((j + rotation) & 3)];
+            for (uint32_t j = 0; j < 4; ++j)
+                q[k][j] = C.indices[4 * size_t(c) + ((j + rotation) & 3)];
         }
         for (uint32_t k = 0; k < n; ++k)
         {
@@ -249,12 +249,14 @@ std::string check_step(const Level& P, const Level& C, bool smooth)
         const uint32_t n = sizes[f];
         double* fp = &expected[3 * size_t(nv + f)];
         for (uint32_t k = 0; k < n; ++k)
-            for (size_t x = 0; x < 3; ++x) fp[x] += pp[3 * size_t(P.indices[base + k]) + x] / n;
+            for (size_t x = 0; x < 3; ++x)
+                fp[x] += pp[3 * size_t(P.indices[base + k]) + x] / n;
         for (uint32_t k = 0; k < n; ++k)
         {
             const uint32_t v = P.indices[base + k];
             valence[v] += 1; // faces around v = edges around v on a closed manifold
-            for (size_t x = 0; x < 3; ++x) face_sum[3 * size_t(v) + x] += fp[x];
+            for (size_t x = 0; x < 3; ++x)
+                face_sum[3 * size_t(v) + x] += fp[x];
         }
     }
     for (uint32_t f = 0, base = 0; f < nf; base += sizes[f], ++f)
@@ -283,15 +285,19 @@ std::string check_step(const Level& P, const Level& C, bool smooth)
             const double s = pp[3 * size_t(v) + x];
             // v' = (Q + 2R + (n-3) S) / n; a vertex no face uses stays where it is.
             expected[3 * size_t(v) + x] =
-                n == 0 ? s : (face_sum[3 * size_t(v) + x] / n + 2 * edge_sum[3 * size_t(v) + x] / n + (n - 3) * s) / n;
+                n == 0
+                    ? s
+                    : (face_sum[3 * size_t(v) + x] / n + 2 * edge_sum[3 * size_t(v) + x] / n + (n - 3) * s) /
+                          n;
         }
     double scale = 1;
-    for (double x : P.positions) scale = std::max(scale, std::abs(x));
+    for (double x : P.positions)
+        scale = std::max(scale, std::abs(x));
     for (size_t i = 0; i < expected.size(); ++i)
         if (std::abs(expected[i] - cp[i]) > 1e-12 * scale)
-            return "level " + std::to_string(C.level) + " vertex " + std::to_string(i / 3) +
-                   " is at " + std::to_string(cp[i]) + " in axis " + std::to_string(i % 3) +
-                   ", Catmull-Clark gives " + std::to_string(expected[i]);
+            return "level " + std::to_string(C.level) + " vertex " + std::to_string(i / 3) + " is at " +
+                   std::to_string(cp[i]) + " in axis " + std::to_string(i % 3) + ", Catmull-Clark gives " +
+                   std::to_string(expected[i]);
     return {};
 }
 
@@ -312,18 +318,18 @@ void check_hierarchy(const PolyMesh& cage, const RefineOptions& options, const H
 
     for (uint32_t l = 1; l <= options.levels; ++l)
     {
-        const Level& C = h.levels[l];
+        const Level& fine = h.levels[l];
         INFO("level " << l);
-        CHECK(C.level == l);
+        CHECK(fine.level == l);
         // The face count, from the cage alone.
         const uint64_t expected = all_quads(cage) ? uint64_t(cage.num_faces()) << (2 * l)
                                                   : uint64_t(sum_of_sizes(cage)) << (2 * (l - 1));
-        CHECK(C.num_faces() == expected);
+        CHECK(fine.num_faces() == expected);
         CHECK(hamstrip::subdiv::refined_face_count(cage.face_sizes, l) == expected);
-        CHECK(C.num_vertices > h.levels[l - 1].num_vertices);
-        CHECK(check_step(h.levels[l - 1], C, smooth) == "");
+        CHECK(fine.num_vertices > h.levels[l - 1].num_vertices);
+        CHECK(check_step(h.levels[l - 1], fine, smooth) == "");
         // A refined closed level is a valid closed quad mesh in its own right.
-        CHECK(hamstrip::validate_polygon_mesh(C.num_vertices, sizes_of(C), C.indices).message() ==
+        CHECK(hamstrip::validate_polygon_mesh(fine.num_vertices, sizes_of(fine), fine.indices).message() ==
               hamstrip::Diagnostic{}.message());
     }
     for (const Level& l : h.levels)
@@ -337,7 +343,8 @@ void check_hierarchy(const PolyMesh& cage, const RefineOptions& options, const H
         // One buffer serves all levels: each level's limits are a prefix of the finest level's.
         CHECK(std::equal(l.limit_positions.begin(), l.limit_positions.end(),
                          h.levels.back().limit_positions.begin()));
-        for (double x : l.limit_positions) REQUIRE(std::isfinite(x));
+        for (double x : l.limit_positions)
+            REQUIRE(std::isfinite(x));
     }
 }
 
@@ -345,7 +352,8 @@ void check_hierarchy(const PolyMesh& cage, const RefineOptions& options, const H
 std::vector<uint32_t> cage_valences(const PolyMesh& cage)
 {
     std::vector<uint32_t> valence(cage.num_vertices(), 0);
-    for (uint32_t v : cage.indices) ++valence[v];
+    for (uint32_t v : cage.indices)
+        ++valence[v];
     return valence;
 }
 
@@ -367,7 +375,8 @@ double check_limits_agree(const PolyMesh& cage, uint32_t max_level)
     }
     const std::vector<uint32_t> valence = cage_valences(cage);
     double scale = 1;
-    for (double x : cage.positions) scale = std::max(scale, std::abs(x));
+    for (double x : cage.positions)
+        scale = std::max(scale, std::abs(x));
     double valence2 = 0;
     for (uint32_t l = 0; l < max_level; ++l)
     {
@@ -405,7 +414,7 @@ void refine_and_check(const PolyMesh& cage, uint32_t levels, bool limits, bool s
 std::string refine_error(const PolyMesh& cage, RefineOptions o = {})
 {
     Hierarchy h;
-    const std::string e = refine_uniform(cage, o, h);
+    std::string e = refine_uniform(cage, o, h);
     CHECK(h.levels.empty());
     CHECK(e.find('\n') == std::string::npos);
     return e;
@@ -508,12 +517,15 @@ TEST_CASE("refine_uniform: concurrent calls", "[subdiv]")
     std::vector<std::string> errors(8);
     std::vector<std::thread> threads;
     for (size_t t = 0; t < 4; ++t)
-        threads.emplace_back([&, t] {
-            errors[t] = refine_uniform(cube_cage(), o, results[t]);
-            Hierarchy h;
-            errors[4 + t] = refine_uniform(refused, RefineOptions{}, h);
-        });
-    for (std::thread& t : threads) t.join();
+        threads.emplace_back(
+            [&, t]
+            {
+                errors[t] = refine_uniform(cube_cage(), o, results[t]);
+                Hierarchy h;
+                errors[4 + t] = refine_uniform(refused, RefineOptions{}, h);
+            });
+    for (std::thread& t : threads)
+        t.join();
     for (size_t t = 0; t < 4; ++t)
     {
         CHECK(errors[t] == "");
@@ -578,9 +590,9 @@ TEST_CASE("refine_uniform: face-count guard", "[subdiv]")
 {
     RefineOptions o;
     o.levels = 4;
-    o.max_faces = 6 * 256 - 1;
+    o.max_faces = uint64_t{6} * 256 - 1; // level 4 of the cube has 6 * 4^4 faces
     CHECK_THAT(refine_error(cube_cage(), o), Catch::Contains("max_faces"));
-    o.max_faces = 6 * 256;
+    o.max_faces = uint64_t{6} * 256;
     Hierarchy h;
     CHECK(refine_uniform(cube_cage(), o, h) == "");
     o.max_faces = RefineOptions{}.max_faces; // 50M: 6 * 4^12 = 100M cube faces are refused
@@ -629,7 +641,8 @@ TEST_CASE("refine_uniform: bad cages", "[subdiv]")
     {
         PolyMesh c = cube_cage();
         const PolyMesh d = tetrahedron_cage();
-        for (uint32_t i : d.indices) c.indices.push_back(i + 8);
+        for (uint32_t i : d.indices)
+            c.indices.push_back(i + 8);
         c.face_sizes.insert(c.face_sizes.end(), d.face_sizes.begin(), d.face_sizes.end());
         c.positions.insert(c.positions.end(), d.positions.begin(), d.positions.end());
         CHECK_THAT(refine_error(c), Catch::StartsWith("invalid cage"));
@@ -684,10 +697,13 @@ TEST_CASE("refine_uniform: bad cages", "[subdiv]")
         // A closed "pillow" of two 70000-gons: valid topology, too large for OpenSubdiv.
         PolyMesh c;
         const uint32_t n = 70000;
-        for (uint32_t i = 0; i < n; ++i) c.positions.insert(c.positions.end(), {double(i), 0, 0});
+        for (uint32_t i = 0; i < n; ++i)
+            c.positions.insert(c.positions.end(), {double(i), 0, 0});
         c.face_sizes = {n, n};
-        for (uint32_t i = 0; i < n; ++i) c.indices.push_back(i);
-        for (uint32_t i = n; i-- > 0;) c.indices.push_back(i);
+        for (uint32_t i = 0; i < n; ++i)
+            c.indices.push_back(i);
+        for (uint32_t i = n; i-- > 0;)
+            c.indices.push_back(i);
         CHECK_THAT(refine_error(c), Catch::Contains("65535"));
     }
     SECTION("vertex valence over OpenSubdiv's 16-bit limit")
@@ -710,8 +726,8 @@ TEST_CASE("refine_uniform: limit positions at a valence-2 vertex depend on the l
     // computed from level 1 and from level 3 differ; every other vertex agrees. Should a future
     // OpenSubdiv change this, the last check fails and the note in subdiv.h can go.
     PolyMesh cage;
-    cage.positions = {-1, .5, .5, 0, 1, 1, 1, .5, .5, -1, .5, -.5, 1, .5, -.5,
-                      -1, -.5, -.5, 1, -.5, -.5, -1, -.5, .5, 1, -.5, .5};
+    cage.positions = {-1,  .5, .5,  0,   1, 1,   1,   .5, .5,  -1, .5, -.5, 1, .5,
+                      -.5, -1, -.5, -.5, 1, -.5, -.5, -1, -.5, .5, 1,  -.5, .5};
     cage.face_sizes = {5, 4, 4, 5, 4, 4};
     cage.indices = {3, 0, 1, 2, 4, 5, 3, 4, 6, 7, 5, 6, 8, 1, 0, 7, 8, 2, 2, 8, 6, 4, 7, 0, 3, 5};
     REQUIRE(cage_valences(cage)[1] == 2);
@@ -733,17 +749,41 @@ TEST_CASE("refine_uniform: OpenSubdiv regression shapes", "[subdiv]")
     }
     // The closed, connected shapes (../shared/models/README.md); every other one has a boundary
     // or several components and must be refused.
-    const std::set<std::string> closed = {
-        "bilinear_cube", "catmark_chaikin0", "catmark_chaikin1", "catmark_cube",
-        "catmark_cube_corner0", "catmark_cube_corner1", "catmark_cube_corner2",
-        "catmark_cube_corner3", "catmark_cube_corner4", "catmark_cube_creases0",
-        "catmark_cube_creases1", "catmark_cube_creases2", "catmark_gregory_test8",
-        "catmark_hole_test1", "catmark_lefthanded", "catmark_pyramid", "catmark_pyramid_creases0",
-        "catmark_pyramid_creases1", "catmark_pyramid_creases2", "catmark_righthanded",
-        "catmark_smoothtris0", "catmark_smoothtris1", "catmark_toroidal_tet", "catmark_torus",
-        "catmark_torus_creases0", "catmark_torus_creases1", "loop_chaikin0", "loop_chaikin1",
-        "loop_cube", "loop_cube_asymmetric", "loop_cube_creases0", "loop_cube_creases1",
-        "loop_icosahedron", "loop_tetrahedron", "loop_toroidal_tet"};
+    const std::set<std::string> closed = {"bilinear_cube",
+                                          "catmark_chaikin0",
+                                          "catmark_chaikin1",
+                                          "catmark_cube",
+                                          "catmark_cube_corner0",
+                                          "catmark_cube_corner1",
+                                          "catmark_cube_corner2",
+                                          "catmark_cube_corner3",
+                                          "catmark_cube_corner4",
+                                          "catmark_cube_creases0",
+                                          "catmark_cube_creases1",
+                                          "catmark_cube_creases2",
+                                          "catmark_gregory_test8",
+                                          "catmark_hole_test1",
+                                          "catmark_lefthanded",
+                                          "catmark_pyramid",
+                                          "catmark_pyramid_creases0",
+                                          "catmark_pyramid_creases1",
+                                          "catmark_pyramid_creases2",
+                                          "catmark_righthanded",
+                                          "catmark_smoothtris0",
+                                          "catmark_smoothtris1",
+                                          "catmark_toroidal_tet",
+                                          "catmark_torus",
+                                          "catmark_torus_creases0",
+                                          "catmark_torus_creases1",
+                                          "loop_chaikin0",
+                                          "loop_chaikin1",
+                                          "loop_cube",
+                                          "loop_cube_asymmetric",
+                                          "loop_cube_creases0",
+                                          "loop_cube_creases1",
+                                          "loop_icosahedron",
+                                          "loop_tetrahedron",
+                                          "loop_toroidal_tet"};
 
     std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::directory_iterator(dir))

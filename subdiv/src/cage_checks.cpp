@@ -46,14 +46,13 @@ std::string check_request(const PolyMesh& cage, const RefineOptions& options)
 std::string check_cage(const PolyMesh& cage)
 {
     if (cage.positions.size() % 3 != 0)
-        return "cage has " + std::to_string(cage.positions.size()) +
-               " position values, not a multiple of 3";
+        return "cage has " + std::to_string(cage.positions.size()) + " position values, not a multiple of 3";
     if (cage.positions.size() / 3 > osd_index_limit || cage.face_sizes.size() > osd_index_limit ||
         cage.indices.size() > osd_index_limit)
         return "cage is too large for OpenSubdiv's int indices (" +
                std::to_string(cage.positions.size() / 3) + " vertices, " +
-               std::to_string(cage.face_sizes.size()) + " faces, " +
-               std::to_string(cage.indices.size()) + " face-vertex indices)";
+               std::to_string(cage.face_sizes.size()) + " faces, " + std::to_string(cage.indices.size()) +
+               " face-vertex indices)";
 
     // Face sizes must account for the index array exactly: OpenSubdiv reads sum(sizes) indices
     // and trusts that they exist.

@@ -16,8 +16,8 @@ namespace hamstrip::subdiv::detail
 std::string check_request(const PolyMesh& cage, const RefineOptions& options);
 
 // Everything OpenSubdiv would accept silently, crash on or refuse: array sizes, its int limits
-// and 16-bit face sizes and valences, hamstrip::validate_polygon_mesh, finite positions. After this, the cage's arrays may be
-// handed to Far::TopologyDescriptor as they are.
+// and 16-bit face sizes and valences, hamstrip::validate_polygon_mesh, finite positions. After this, the
+// cage's arrays may be handed to Far::TopologyDescriptor as they are.
 std::string check_cage(const PolyMesh& cage);
 
 // What OpenSubdiv itself made of the cage (level 0 of the refiner): an edge it found non-manifold

@@ -18,11 +18,12 @@ std::string prefix(uint32_t child_level)
            " breaks the numbering hamstrip relies on: ";
 }
 
-template <class Array>
-std::string tuple(const Array& a, int n)
+// "(a,b,...)" of n indices, for messages.
+std::string tuple(const Index* a, int n)
 {
     std::string s = "(";
-    for (int i = 0; i < n; ++i) s += (i ? "," : "") + std::to_string(a[i]);
+    for (int i = 0; i < n; ++i)
+        s += (i ? "," : "") + std::to_string(a[i]);
     return s + ")";
 }
 
@@ -42,8 +43,8 @@ std::string check_vertex_numbering(const TopologyLevel& parent, const TopologyLe
     for (Index f = 0; f < nf; ++f)
         if (parent.GetFaceChildVertex(f) != nv + f)
             return prefix(child_level) + "face " + std::to_string(f) + " has child vertex " +
-                   std::to_string(parent.GetFaceChildVertex(f)) + ", expected " +
-                   std::to_string(nv + f) + " = V + f";
+                   std::to_string(parent.GetFaceChildVertex(f)) + ", expected " + std::to_string(nv + f) +
+                   " = V + f";
     for (Index e = 0; e < ne; ++e)
         if (parent.GetEdgeChildVertex(e) != nv + nf + e)
             return prefix(child_level) + "edge " + std::to_string(e) + " has child vertex " +
@@ -54,8 +55,7 @@ std::string check_vertex_numbering(const TopologyLevel& parent, const TopologyLe
 
 } // namespace
 
-std::string check_child_rule(const TopologyLevel& parent, const TopologyLevel& child,
-                             uint32_t child_level)
+std::string check_child_rule(const TopologyLevel& parent, const TopologyLevel& child, uint32_t child_level)
 {
     if (std::string e = check_vertex_numbering(parent, child, child_level); !e.empty()) return e;
 
@@ -74,9 +74,9 @@ std::string check_child_rule(const TopologyLevel& parent, const TopologyLevel& c
         const ConstIndexArray children = parent.GetFaceChildFaces(f);
         const int n = corners.size();
         if (edges.size() != n || children.size() != n)
-            return prefix(child_level) + "face " + std::to_string(f) + " has " +
-                   std::to_string(n) + " corners, " + std::to_string(edges.size()) +
-                   " edges and " + std::to_string(children.size()) + " child faces";
+            return prefix(child_level) + "face " + std::to_string(f) + " has " + std::to_string(n) +
+                   " corners, " + std::to_string(edges.size()) + " edges and " +
+                   std::to_string(children.size()) + " child faces";
 
         const Index face_point = parent.GetFaceChildVertex(f);
         // The rule is stated for edge k joining corners k and k+1; check that premise too.
@@ -85,10 +85,9 @@ std::string check_child_rule(const TopologyLevel& parent, const TopologyLevel& c
             const ConstIndexArray ev = parent.GetEdgeVertices(edges[k]);
             const Index a = corners[k], b = corners[(k + 1) % n];
             if (!((ev[0] == a && ev[1] == b) || (ev[0] == b && ev[1] == a)))
-                return prefix(child_level) + "edge " + std::to_string(k) + " of face " +
-                       std::to_string(f) + " joins " + tuple(ev, 2) + ", not corners " +
-                       std::to_string(k) + " and " + std::to_string((k + 1) % n) + " " +
-                       tuple(std::array<Index, 2>{a, b}, 2);
+                return prefix(child_level) + "edge " + std::to_string(k) + " of face " + std::to_string(f) +
+                       " joins " + tuple(ev.begin(), 2) + ", not corners " + std::to_string(k) + " and " +
+                       std::to_string((k + 1) % n) + " " + tuple(std::array<Index, 2>{a, b}.data(), 2);
         }
 
         // A quad's children keep its (u,v) frame: child k is rotated so that V_k sits at slot
@@ -98,35 +97,34 @@ std::string check_child_rule(const TopologyLevel& parent, const TopologyLevel& c
         {
             const Index c = children[k];
             if (c != next_child + k)
-                return prefix(child_level) + "child " + std::to_string(k) + " of face " +
-                       std::to_string(f) + " is face " + std::to_string(c) + ", expected " +
-                       std::to_string(next_child + k) + " (children contiguous, in face order)";
+                return prefix(child_level) + "child " + std::to_string(k) + " of face " + std::to_string(f) +
+                       " is face " + std::to_string(c) + ", expected " + std::to_string(next_child + k) +
+                       " (children contiguous, in face order)";
             if (child.GetFaceParentFace(c) != f)
                 return prefix(child_level) + "face " + std::to_string(c) + " has parent " +
-                       std::to_string(child.GetFaceParentFace(c)) + ", expected " +
-                       std::to_string(f);
+                       std::to_string(child.GetFaceParentFace(c)) + ", expected " + std::to_string(f);
 
             const std::array<Index, 4> quadrant = {
-                parent.GetVertexChildVertex(corners[k]),        // V_k
-                parent.GetEdgeChildVertex(edges[k]),            // E_k
-                face_point,                                     // F
+                parent.GetVertexChildVertex(corners[k]),          // V_k
+                parent.GetEdgeChildVertex(edges[k]),              // E_k
+                face_point,                                       // F
                 parent.GetEdgeChildVertex(edges[(k + n - 1) % n]) // E_{k-1}
             };
             std::array<Index, 4> expected{};
             const int rotation = (rotation_step * k) & 3;
-            for (int j = 0; j < 4; ++j) expected[size_t((j + rotation) & 3)] = quadrant[size_t(j)];
+            for (int j = 0; j < 4; ++j)
+                expected[size_t((j + rotation) & 3)] = quadrant[size_t(j)];
 
             const ConstIndexArray got = child.GetFaceVertices(c);
             if (got.size() != 4)
-                return prefix(child_level) + "child " + std::to_string(k) + " of face " +
-                       std::to_string(f) + " has " + std::to_string(got.size()) + " corners";
+                return prefix(child_level) + "child " + std::to_string(k) + " of face " + std::to_string(f) +
+                       " has " + std::to_string(got.size()) + " corners";
             for (int j = 0; j < 4; ++j)
                 if (got[j] != expected[size_t(j)])
                     return prefix(child_level) + "child " + std::to_string(k) + " (face " +
-                           std::to_string(c) + ") of " + std::to_string(n) + "-gon " +
-                           std::to_string(f) + " is " + tuple(got, 4) + ", expected " +
-                           tuple(expected, 4) + " = (V_k, E_k, F, E_{k-1}) rotated by " +
-                           std::to_string(rotation);
+                           std::to_string(c) + ") of " + std::to_string(n) + "-gon " + std::to_string(f) +
+                           " is " + tuple(got.begin(), 4) + ", expected " + tuple(expected.data(), 4) +
+                           " = (V_k, E_k, F, E_{k-1}) rotated by " + std::to_string(rotation);
         }
         next_child += n;
     }

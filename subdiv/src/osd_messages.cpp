@@ -25,11 +25,16 @@ const char* error_type_name(Far::ErrorType type)
 {
     switch (type)
     {
-    case Far::FAR_NO_ERROR: return "no error";
-    case Far::FAR_FATAL_ERROR: return "fatal error";
-    case Far::FAR_INTERNAL_CODING_ERROR: return "internal coding error";
-    case Far::FAR_CODING_ERROR: return "coding error";
-    case Far::FAR_RUNTIME_ERROR: return "runtime error";
+    case Far::FAR_NO_ERROR:
+        return "no error";
+    case Far::FAR_FATAL_ERROR:
+        return "fatal error";
+    case Far::FAR_INTERNAL_CODING_ERROR:
+        return "internal coding error";
+    case Far::FAR_CODING_ERROR:
+        return "coding error";
+    case Far::FAR_RUNTIME_ERROR:
+        return "runtime error";
     }
     return "error";
 }
@@ -40,7 +45,8 @@ std::string one_line(const char* message)
     std::string s = message ? message : "";
     for (char& c : s)
         if (c == '\n' || c == '\r') c = ' ';
-    while (!s.empty() && s.back() == ' ') s.pop_back();
+    while (!s.empty() && s.back() == ' ')
+        s.pop_back();
     return s;
 }
 
@@ -66,10 +72,12 @@ void install_callbacks_once()
 {
     // Far::Set*Callback is documented as not thread-safe: set both exactly once.
     static std::once_flag once;
-    std::call_once(once, [] {
-        Far::SetErrorCallback(on_error);
-        Far::SetWarningCallback(on_warning);
-    });
+    std::call_once(once,
+                   []
+                   {
+                       Far::SetErrorCallback(on_error);
+                       Far::SetWarningCallback(on_warning);
+                   });
 }
 
 } // namespace
@@ -80,7 +88,10 @@ MessageCapture::MessageCapture() : outer_(t_capture)
     t_capture = this;
 }
 
-MessageCapture::~MessageCapture() { t_capture = outer_; }
+MessageCapture::~MessageCapture()
+{
+    t_capture = outer_;
+}
 
 std::vector<std::string> MessageCapture::take_warnings()
 {

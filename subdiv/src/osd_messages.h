@@ -19,7 +19,7 @@ namespace hamstrip::subdiv::detail
 // net: whatever OpenSubdiv might still report becomes refine_uniform()'s error, never output.
 class MessageCapture
 {
-public:
+  public:
     MessageCapture();
     ~MessageCapture();
     MessageCapture(const MessageCapture&) = delete;
@@ -35,7 +35,7 @@ public:
     void add_error(std::string message);
     void add_warning(std::string message);
 
-private:
+  private:
     MessageCapture* outer_;
     std::string error_;
     std::vector<std::string> warnings_;

@@ -13,17 +13,17 @@ namespace hamstrip::subdiv::detail
 
 class ConstPoint3
 {
-public:
+  public:
     explicit ConstPoint3(const double* p) : p_(p) {}
     const double* data() const { return p_; }
 
-private:
+  private:
     const double* p_;
 };
 
 class Point3
 {
-public:
+  public:
     explicit Point3(double* p) : p_(p) {}
 
     void Clear() { p_[0] = p_[1] = p_[2] = 0.0; }
@@ -33,7 +33,7 @@ public:
     // new face points).
     void AddWithWeight(const Point3& src, double weight) { add(src.p_, weight); }
 
-private:
+  private:
     void add(const double* s, double w)
     {
         p_[0] += w * s[0];
@@ -45,21 +45,21 @@ private:
 
 class ConstPoint3Buffer
 {
-public:
+  public:
     explicit ConstPoint3Buffer(const double* xyz) : xyz_(xyz) {}
     ConstPoint3 operator[](int i) const { return ConstPoint3(xyz_ + 3 * size_t(i)); }
 
-private:
+  private:
     const double* xyz_;
 };
 
 class Point3Buffer
 {
-public:
+  public:
     explicit Point3Buffer(double* xyz) : xyz_(xyz) {}
     Point3 operator[](int i) const { return Point3(xyz_ + 3 * size_t(i)); }
 
-private:
+  private:
     double* xyz_;
 };
 

@@ -86,7 +86,8 @@ Level refined_level(const Far::TopologyLevel& topology, const Level& parent, uin
     for (int c = 0; c < nf; ++c, dst += 4)
     {
         const Far::ConstIndexArray fv = topology.GetFaceVertices(c);
-        for (int j = 0; j < 4; ++j) dst[j] = uint32_t(fv[j]);
+        for (int j = 0; j < 4; ++j)
+            dst[j] = uint32_t(fv[j]);
     }
     // Children are consecutive in parent order (checked), so the parent map follows from the
     // parent's face sizes. Over an all-quad parent it is c = 4f + k and is left implicit.
@@ -133,14 +134,14 @@ std::string refine_checked(const PolyMesh& cage, const RefineOptions& options, H
         if (messages.has_error()) return messages.error();
     }
     if (refiner->GetMaxLevel() != int(refined))
-        return "OpenSubdiv refined to " + std::to_string(refiner->GetMaxLevel()) +
-               " levels instead of " + std::to_string(refined);
+        return "OpenSubdiv refined to " + std::to_string(refiner->GetMaxLevel()) + " levels instead of " +
+               std::to_string(refined);
     h.refine_ms = ms_since(start);
 
     start = Clock::now();
     for (uint32_t l = 1; l <= refined; ++l)
-        if (std::string e = detail::check_child_rule(refiner->GetLevel(int(l - 1)),
-                                                     refiner->GetLevel(int(l)), l);
+        if (std::string e =
+                detail::check_child_rule(refiner->GetLevel(int(l - 1)), refiner->GetLevel(int(l)), l);
             !e.empty())
             return e;
     h.check_ms = ms_since(start);

@@ -64,9 +64,10 @@ struct RefineOptions
     BoundaryRule boundary = BoundaryRule::edge_and_corner;
 
     // Refuse, before refining, a request whose last level would have more faces than this.
-    // Peak memory is about 200 bytes per final face, 360 with limit_positions (the refiner
-    // plus this hierarchy's arrays; measured on a 4M-face torus), so the default allows ~10 GB. Independent of this option, OpenSubdiv's int
-    // indices cap the last level at 2^29 - 1 faces (4 face-vertices each).
+    // Peak memory is about 200 bytes per final face, 360 with limit_positions (the refiner plus
+    // this hierarchy's arrays, measured on a 4M-face torus): 10 GB and 18 GB at the default.
+    // Independently of this option, OpenSubdiv's int indices cap the last level at 2^29 - 1
+    // faces (4 face-vertices each).
     uint64_t max_faces = 50'000'000;
 
     // OpenSubdiv marks an edge non-manifold when its two faces traverse it in the same
@@ -143,7 +144,6 @@ uint64_t refined_face_count(const std::vector<uint32_t>& face_sizes, uint32_t le
 // Returns an empty string on success, with `out` filled. Otherwise returns a one-line reason
 // (an invalid cage, a refused option, an OpenSubdiv error, or a violated numbering rule) and
 // leaves `out` empty.
-[[nodiscard]] std::string refine_uniform(const PolyMesh& cage, const RefineOptions& options,
-                                         Hierarchy& out);
+[[nodiscard]] std::string refine_uniform(const PolyMesh& cage, const RefineOptions& options, Hierarchy& out);
 
 } // namespace hamstrip::subdiv
