@@ -30,6 +30,7 @@ void register_gen(CLI::App& app)
     auto o = std::make_shared<GenOptions>();
     CLI::App* gen = app.add_subcommand("gen", "Generate a closed quad mesh");
     gen->require_subcommand(1);
+    gen->fallthrough(); // `gen torus 8 8 -o x.obj`: -o after the shape still belongs to gen
     gen->add_option("-o,--output", o->output, "output OBJ file")->required();
 
     CLI::App* torus = gen->add_subcommand("torus", "n x m torus grid (2-colourable iff n and m are even)");

@@ -1,0 +1,192 @@
+// The hamstrip CLI end to end: strip + verify on generated and shared meshes, and a clear
+// one-line error, a documented exit code and no output file for each kind of bad input.
+#include "test_support.h"
+
+#include <io/mesh_reader.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+struct Run
+{
+    int code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// A scratch directory per test case, removed afterwards.
+struct TempDir
+{
+    fs::path path;
+    TempDir()
+    {
+        path = fs::temp_directory_path() / ("hamstrip-cli-" + std::to_string(::getpid()) + "-" +
+                                            std::to_string(reinterpret_cast<uintptr_t>(this)));
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+    fs::path operator/(const std::string& name) const { return path / name; }
+};
+
+Run run_cli(const std::string& args, const TempDir& dir)
+{
+    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+    const std::string cmd = std::string("'") + HAMSTRIP_CLI + "' " + args + " >'" + out.string() + "' 2>'" +
+                            err.string() + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    Run r;
+    REQUIRE(WIFEXITED(status)); // never a signal
+    r.code = WEXITSTATUS(status);
+    r.out = slurp(out);
+    r.err = slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+}
+
+void write_text(const fs::path& p, const std::string& text)
+{
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+size_t lines(const std::string& s)
+{
+    return size_t(std::count(s.begin(), s.end(), '\n'));
+}
+
+} // namespace
+
+TEST_CASE("cli strip and verify: generated meshes give one closed strip that verify accepts", "[cli]")
+{
+    TempDir dir;
+    const std::vector<std::pair<std::string, std::string>> gens = {
+        {"torus 7 9", "torus"}, {"cube 3", "cube"}, {"klein 6 9", "klein"}, {"genus 3", "genus"}};
+    for (const auto& [args, name] : gens)
+    {
+        INFO(args);
+        const std::string mesh = (dir / (name + ".obj")).string();
+        REQUIRE(run_cli("gen " + args + " -o '" + mesh + "'", dir).code == 0);
+        const std::string obj = (dir / (name + ".tris.obj")).string(), strip = (dir / (name + ".strip")).string();
+        const Run s = run_cli("strip '" + mesh + "' -o '" + obj + "' --strip '" + strip + "' --json --seed 5", dir);
+        INFO(s.err);
+        REQUIRE(s.code == 0);
+        const nlohmann::json j = nlohmann::json::parse(s.out);
+        const hamstrip::io::ReadResult in = hamstrip::io::read_mesh(mesh);
+        REQUIRE(in.ok);
+        CHECK(j["mesh"]["faces"] == in.mesh.num_faces());
+        CHECK(j["strip"]["triangles"] == 2 * in.mesh.num_faces());
+        CHECK(j["strip"]["strips"] == 1);
+        CHECK(j["strip"]["flips"].get<uint32_t>() + 1 == j["strip"]["cycles_before_join"].get<uint32_t>());
+        for (const char* k : {"load", "connectivity", "split", "strip", "total"})
+            CHECK(j["time_ms"].contains(k));
+        CHECK(run_cli("verify '" + mesh + "' '" + strip + "'", dir).code == 0);
+
+        // The ACMR reported equals an independent recount over the triangles written to OUT.obj.
+        const hamstrip::io::ReadResult tris = hamstrip::io::read_mesh(obj);
+        REQUIRE(tris.ok);
+        CHECK(tris.mesh.num_faces() == 2 * in.mesh.num_faces());
+        for (uint32_t k : {16u, 32u, 64u})
+        {
+            // A FIFO recount written out longhand: a deque of the last k distinct loads.
+            std::vector<uint32_t> fifo;
+            uint64_t misses = 0;
+            for (uint32_t v : tris.mesh.indices)
+                if (std::find(fifo.begin(), fifo.end(), v) == fifo.end())
+                {
+                    ++misses;
+                    fifo.push_back(v);
+                    if (fifo.size() > k) fifo.erase(fifo.begin());
+                }
+            CHECK(j["strip"]["acmr"][std::to_string(k)].get<double>() ==
+                  Approx(double(misses) / double(tris.mesh.num_faces())).epsilon(1e-12));
+        }
+    }
+}
+
+TEST_CASE("cli verify: a corrupted strip is rejected with exit code 5", "[cli]")
+{
+    TempDir dir;
+    const std::string mesh = (dir / "t.obj").string(), strip = (dir / "t.strip").string();
+    REQUIRE(run_cli("gen torus 6 6 -o '" + mesh + "'", dir).code == 0);
+    REQUIRE(run_cli("strip '" + mesh + "' --strip '" + strip + "'", dir).code == 0);
+    std::string text = slurp(strip);
+    // Flip one swap bit: the decoded window then walks across a diagonal or misses a quad.
+    const size_t at = text.find("swaps ") + 6 + 10;
+    text[at] = text[at] == '0' ? '1' : '0';
+    const std::string bad = (dir / "bad.strip").string();
+    write_text(bad, text);
+    const Run r = run_cli("verify '" + mesh + "' '" + bad + "'", dir);
+    CHECK(r.code == 5);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.find("bad.strip") != std::string::npos);
+}
+
+TEST_CASE("cli strip: bad input gets one line naming the file and the element, and no output", "[cli]")
+{
+    TempDir dir;
+    // The cube: 8 vertices, 6 quads (1-based OBJ).
+    const std::string verts = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+    const std::string cube_faces = "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+    struct Case
+    {
+        std::string name, text;
+        int code;
+        std::string must_mention;
+    };
+    const std::vector<Case> cases = {
+        {"triangle.obj", verts + "f 1 4 3\nf 1 3 2\n" + cube_faces.substr(10), 3, "face 0"},
+        {"fin.obj", verts + "v 2 0 0\nv 2 0 1\n" + cube_faces + "f 1 2 9 10\n", 3, "non-manifold edge (0,1)"},
+        {"open.obj", verts + cube_faces.substr(0, cube_faces.size() - 10), 3, "boundary edge"},
+        {"two.obj",
+         verts + "v 5 0 0\nv 6 0 0\nv 6 1 0\nv 5 1 0\nv 5 0 1\nv 6 0 1\nv 6 1 1\nv 5 1 1\n" + cube_faces +
+             "f 9 12 11 10\nf 13 14 15 16\nf 9 10 14 13\nf 10 11 15 14\nf 11 12 16 15\nf 12 9 13 16\n",
+         3, "2 connected components"},
+        {"range.obj", verts + cube_faces + "f 1 2 3 99\n", 2, "99"},
+    };
+    for (const Case& c : cases)
+    {
+        INFO(c.name);
+        const fs::path in = dir / c.name;
+        write_text(in, c.text);
+        const std::string before = slurp(in);
+        const fs::path obj = dir / "out.obj", strip = dir / "out.strip";
+        const Run r =
+            run_cli("strip '" + in.string() + "' -o '" + obj.string() + "' --strip '" + strip.string() + "'", dir);
+        INFO(r.err);
+        CHECK(r.code == c.code);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find(c.name) != std::string::npos);
+        CHECK(r.err.find(c.must_mention) != std::string::npos);
+        CHECK_FALSE(fs::exists(obj));
+        CHECK_FALSE(fs::exists(strip));
+        CHECK(slurp(in) == before); // the input is never modified
+    }
+    SECTION("an unreadable or missing file")
+    {
+        const Run r = run_cli("strip '" + (dir / "missing.obj").string() + "'", dir);
+        CHECK(r.code == 2);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find("missing.obj") != std::string::npos);
+    }
+    SECTION("a usage error")
+    {
+        const Run r = run_cli("strip", dir);
+        CHECK(r.code == 1);
+    }
+}
