@@ -1,9 +1,10 @@
 # Catch2 v2 suite. tests/main.cpp holds only the Catch main; every other file is a topic.
 find_package(Catch2 2 REQUIRED)
+find_package(meshoptimizer REQUIRED) # meshopt_crosscheck_test: the FIFO simulator against meshopt
 include(Catch)
 file(GLOB HAMSTRIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(hamstrip_tests main.cpp ${HAMSTRIP_TEST_SOURCES})
-target_link_libraries(hamstrip_tests PRIVATE hamstrip::core hamstrip::subdiv hamstrip_io Catch2::Catch2)
+target_link_libraries(hamstrip_tests PRIVATE hamstrip::core hamstrip::subdiv hamstrip_io Catch2::Catch2 meshoptimizer::meshoptimizer)
 target_compile_definitions(hamstrip_tests PRIVATE
   HAMSTRIP_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models"
   HAMSTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,112 @@
+// Every named strategy on every test mesh gives one valid closed strip, with the flip and
+// flip-set invariants of sec. 6 and the documented fallback never needed.
+#include "test_support.h"
+
+#include <hamstrip/strategies.h>
+#include <io/mesh_reader.h>
+
+using namespace hamstrip;
+
+namespace
+{
+
+std::vector<std::pair<std::string, QuadMesh>> strategy_meshes()
+{
+    std::vector<std::pair<std::string, QuadMesh>> out;
+    for (auto [n, m] : {std::pair{3u, 3u}, {4u, 4u}, {5u, 7u}, {16u, 16u}, {31u, 17u}, {40u, 41u}})
+        out.emplace_back("torus " + std::to_string(n) + "x" + std::to_string(m), test::quad_mesh(make_torus(n, m)));
+    for (uint32_t level : {0u, 1u, 3u, 4u})
+        out.emplace_back("cube " + std::to_string(level), test::quad_mesh(make_cube(level)));
+    for (auto [n, m] : {std::pair{3u, 4u}, {5u, 5u}, {20u, 13u}})
+        out.emplace_back("klein " + std::to_string(n) + "x" + std::to_string(m), test::quad_mesh(make_klein(n, m)));
+    for (uint32_t g : {2u, 3u})
+        out.emplace_back("genus " + std::to_string(g), test::quad_mesh(make_genus(g, 3)));
+    for (const auto& path : test::shared_models("closed_quad"))
+    {
+        const io::ReadResult r = io::read_mesh(path.string());
+        INFO(r.message);
+        REQUIRE(r.ok);
+        out.emplace_back(path.filename().string(), test::quad_mesh(r.mesh));
+    }
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("run_strategy: every strategy gives a valid single strip on every mesh", "[strategies]")
+{
+    for (const auto& [name, mesh] : strategy_meshes())
+    {
+        const bool colourable = !two_coloring(mesh).empty();
+        const uint32_t s = min_flip_set_size(mesh);
+        for (const std::string& strategy : strategy_names())
+            for (Traversal tr : {Traversal::spiral, Traversal::input})
+                for (uint32_t k : {16u, 64u})
+                {
+                    if (tr == Traversal::input && strategy != "valence" && strategy != "spiral") continue;
+                    if (k != 16 && strategy != "cache") continue;
+                    INFO(name << ", " << strategy << (tr == Traversal::input ? " input" : "") << " k=" << k);
+                    StrategyOptions o;
+                    o.name = strategy;
+                    o.traversal = tr;
+                    o.cache_size = k;
+                    o.seed = 3;
+                    const StrategyResult r = run_strategy(mesh, o);
+                    REQUIRE(r.bits.size() == mesh.num_faces());
+                    CHECK(r.split.cycles_after_join == 1);
+                    CHECK(r.min_flip_set == s);
+                    CHECK(r.components == (colourable ? 2u : 1u));
+                    // Already a single cycle: the checker's own JoinCycles must find nothing to do.
+                    const SplitStats again = test::split_and_check(mesh, r.bits);
+                    CHECK(again.flips == 0);
+                    if (strategy == "random") continue;
+                    // The forest-based strategies never need the S = F fallback, and flip at
+                    // most |S| faces; the band strategies flip nothing on 2-colourable meshes.
+                    CHECK_FALSE(r.fell_back);
+                    CHECK(r.split.flips <= s);
+                    if (strategy == "bands" || strategy == "default" || strategy == "cache" || strategy == "short")
+                    {
+                        CHECK(r.flip_candidates <= s);
+                        if (colourable) CHECK(r.split.flips == 0);
+                    }
+                }
+    }
+}
+
+TEST_CASE("run_strategy: names, the default and reproducibility", "[strategies]")
+{
+    CHECK(is_strategy("default"));
+    CHECK(is_strategy("cache"));
+    CHECK_FALSE(is_strategy("fastest"));
+    CHECK_FALSE(is_strategy(""));
+    const QuadMesh mesh = test::quad_mesh(make_cube(3));
+    StrategyOptions o;
+    const StrategyResult d = run_strategy(mesh, o);
+    CHECK(d.name == default_strategy());
+    o.name = default_strategy();
+    CHECK(run_strategy(mesh, o).bits == d.bits);
+    o.name = "random";
+    o.seed = 11;
+    const StrategyResult r1 = run_strategy(mesh, o), r2 = run_strategy(mesh, o);
+    CHECK(r1.bits == r2.bits);
+    o.seed = 12;
+    CHECK(run_strategy(mesh, o).bits != r1.bits);
+}
+
+TEST_CASE("band_diagonals: the comb keeps swaps well below random diagonals", "[strategies]")
+{
+    // Random diagonals swap at about 0.42 per triangle; along a comb's columns the strip
+    // zigzags without swapping, so a band layout must stay far below that on a regular grid.
+    const QuadMesh mesh = test::quad_mesh(make_torus(60, 60));
+    Strip bands, random;
+    const StrategyResult b = finish_split(mesh, band_diagonals(mesh, {11}), "bands");
+    REQUIRE(extract_strip(mesh, b.bits, bands));
+    std::vector<uint8_t> rb = random_diagonals(mesh.num_faces(), 5);
+    hamiltonian_split(mesh, rb);
+    REQUIRE(extract_strip(mesh, rb, random));
+    CHECK(double(bands.num_swaps()) / bands.num_triangles() < 0.3);
+    CHECK(bands.num_swaps() < random.num_swaps());
+    // And it beats random diagonals' cache locality at every size.
+    for (uint32_t k : {16u, 32u, 64u})
+        CHECK(fifo_acmr(bands.triangles, mesh.num_vertices, k) < fifo_acmr(random.triangles, mesh.num_vertices, k));
+}
