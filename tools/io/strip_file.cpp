@@ -1,6 +1,7 @@
 // The .strip text format (see strip_file.h): writer with std::to_chars, strict line parser.
 #include "strip_file.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cerrno>
 #include <charconv>
@@ -87,12 +88,11 @@ public:
             return fail(error, "file ends before the '" + std::string(keyword) + "' line");
         if (l.keyword != keyword)
             return fail(error, "expected '" + std::string(keyword) + "', found '" + printable(l.keyword) + "'");
-        // Each index takes at least two characters: the count cannot exceed what the line holds.
-        if (expected >= 0 && uint64_t(expected) > (l.rest.size() + 1) / 2)
-            return fail(error, std::string(keyword) + " should hold " + std::to_string(expected) +
-                                   " indices, but the line is only " + std::to_string(l.rest.size()) + " characters");
+        // Each index takes at least two characters, so the line bounds the allocation whatever
+        // the declared count; a count the line cannot hold then fails on the comparison below.
+        const size_t room = (l.rest.size() + 1) / 2;
         out.clear();
-        out.reserve(expected >= 0 ? size_t(expected) : (l.rest.size() + 1) / 2);
+        out.reserve(expected >= 0 ? std::min(size_t(expected), room) : room);
         const char* p = l.rest.data();
         const char* end = p + l.rest.size();
         while (true)
@@ -183,9 +183,11 @@ std::string format_strip(const StripFile& s)
     return out;
 }
 
-bool parse_strip(std::string_view text, StripFile& out, std::string& error)
+namespace
 {
-    out = StripFile();
+
+bool parse_into(std::string_view text, StripFile& out, std::string& error)
+{
     Parser p(text);
     Line l;
     if (!p.next(l))
@@ -230,6 +232,20 @@ bool parse_strip(std::string_view text, StripFile& out, std::string& error)
             return p.fail(error, "unexpected text after the 'gl' line");
     out.num_vertices = uint32_t(v);
     out.closed = closed == 1;
+    return true;
+}
+
+} // namespace
+
+bool parse_strip(std::string_view text, StripFile& out, std::string& error)
+{
+    StripFile parsed;
+    if (!parse_into(text, parsed, error))
+    {
+        out = StripFile();
+        return false;
+    }
+    out = std::move(parsed);
     return true;
 }
 
