@@ -35,71 +35,73 @@ bool extract_strip(const QuadMesh& mesh, std::span<const uint8_t> bits, Strip& o
 
     out.num_vertices = mesh.num_vertices;
     out.closed = true;
-    // reserve + push_back rather than resize: each output page is written once, not zeroed
-    // first, which matters at millions of triangles.
-    out.triangle_ids.clear();
-    out.triangle_ids.reserve(nt);
-    out.triangles.clear();
-    out.triangles.reserve(size_t(3) * nt);
-    out.generalized.clear();
-    out.generalized.reserve(size_t(nt) + 2);
-    out.swaps.clear();
-    out.swaps.reserve(nt - 1);
-    out.gl.clear();
-    out.gl.reserve(size_t(nt) + 2 + nt / 2);
-
-    // Local slot l = (k - b) mod 4 of halfedge k: slots 0,1 belong to triangle 2f, slots 2,3
-    // to triangle 2f+1, and slot l^1 is the triangle's other original edge. The apex (the
-    // corner shared by both original edges) is the end of slot 0 or 2 and the start of 1 or 3.
-    auto slot = [&](uint32_t h) { return (h - bits[h >> 2]) & 3u; };
+    out.triangle_ids.resize(nt);
+    out.triangles.resize(size_t(3) * nt);
+    out.generalized.resize(size_t(nt) + 2);
+    out.swaps.resize(nt - 1);
+    // The GL strip is at most T + 2 + (T - 1) long; trimmed at the end.
+    out.gl.resize(size_t(2) * nt + 1);
+    uint32_t* ids = out.triangle_ids.data();
+    uint32_t* tris = out.triangles.data();
+    uint32_t* gen = out.generalized.data();
+    uint8_t* swaps = out.swaps.data();
+    uint32_t* gl = out.gl.data();
+    const uint8_t* bit = bits.data();
 
     // Start at triangle 0 of face 0, entering across its slot-0 edge, so that (g0, g1, g2) is
     // the triangle in its quad's winding and GL's first (even) triangle keeps that winding.
-    const uint32_t b0 = bits[0] & 1u;
-    const uint32_t h_start = b0;
+    const uint32_t h_start = bit[0] & 1u;
     uint32_t a = corners[h_start], b = corners[(h_start + 1) & 3u];
-    out.generalized.push_back(a);
-    out.generalized.push_back(b);
-    out.gl.push_back(a);
-    out.gl.push_back(b);
+    gen[0] = a;
+    gen[1] = b;
+    gl[0] = a;
+    gl[1] = b;
+    size_t ng = 2;
 
+    // Local slot l = (k - b) mod 4 of halfedge k: slots 0,1 belong to triangle 2f, slots 2,3
+    // to triangle 2f+1, and slot l^1 is the triangle's other original edge.
     uint32_t h = h_start; // the halfedge through which the current triangle is entered
     for (uint32_t t = 0; t < nt; ++t)
     {
-        const uint32_t f = h >> 2, l = slot(h);
+        const uint32_t f = h >> 2;
+        const uint32_t bf = bit[f] & 1u;
+        const uint32_t l = (h - bf) & 3u;
         const uint32_t tri = l >> 1;
-        const uint32_t bf = bits[f] & 1u;
         const uint32_t* c = corners + 4 * f;
         const uint32_t base = bf + 2 * tri; // first corner of this triangle in quad winding
         const uint32_t v0 = c[base & 3u], v1 = c[(base + 1) & 3u], v2 = c[(base + 2) & 3u];
-        out.triangle_ids.push_back(2 * f + tri);
-        out.triangles.insert(out.triangles.end(), {v0, v1, v2});
+        ids[t] = 2 * f + tri;
+        tris[3 * size_t(t) + 0] = v0;
+        tris[3 * size_t(t) + 1] = v1;
+        tris[3 * size_t(t) + 2] = v2;
 
-        // Triangle (v0,v1,v2) has original edges v0v1 (slot even) and v1v2 (slot odd): the
-        // apex is v1, the new vertex is the one not on the entry edge.
-        const uint32_t apex = v1;
+        // Triangle (v0,v1,v2) has original edges v0v1 (even slot) and v1v2 (odd slot): the
+        // apex is v1, and the new vertex is the one not on the entry edge.
         const uint32_t cvert = (l & 1u) ? v0 : v2;
-        out.generalized.push_back(cvert);
-        const uint32_t exit_h = 4 * f + ((((l ^ 1u) + bf)) & 3u);
+        gen[size_t(t) + 2] = cvert;
+        const uint32_t exit_h = 4 * f + (((l ^ 1u) + bf) & 3u);
         if (t + 1 < nt)
         {
-            // The window (a,b) is the entry edge; it becomes (apex, c). Keeping a is a swap.
-            const uint8_t s = apex == a ? 1 : 0;
-            out.swaps.push_back(s);
-            if (s) out.gl.push_back(a); // ...a,b,a,c: one degenerate, then (b,a,c)
-            out.gl.push_back(cvert);
-            a = apex;
+            // The window (a,b) is the entry edge; it becomes (apex, c). Keeping a is a swap,
+            // written as ...a,b,a,c: one degenerate triangle, then (b,a,c).
+            const uint8_t s = v1 == a ? 1 : 0;
+            swaps[t] = s;
+            gl[ng] = a;
+            ng += s;
+            gl[ng++] = cvert;
+            a = v1;
             b = cvert;
         }
         else
         {
-            out.gl.push_back(cvert);
+            gl[ng++] = cvert;
             // The last triangle must leave across the edge triangle 0 was entered by.
             if (twin[exit_h] != h_start) return false;
         }
         h = twin[exit_h];
         if (t + 1 < nt && h == h_start) return false; // closed early: more than one cycle
     }
+    out.gl.resize(ng);
     return true;
 }
 
