@@ -415,6 +415,20 @@ TEST_CASE("read_mesh: OFF and PLY details OpenMesh would misread", "[io]")
                   {"line 4", "unknown property type 'quaternion'"});
 }
 
+TEST_CASE("read_mesh: an OBJ material library must be a regular file", "[io]")
+{
+    // OpenMesh opens "mtllib" files itself and reads them to the end: /dev/zero would never end.
+    TempDir dir;
+    const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+    require_error(dir.write("zero.obj", "mtllib ../../../../../../../../../../dev/zero\n" + tri),
+                  {"line 1", "mtllib '../../../../../../../../../../dev/zero' is not a regular file"});
+    fs::create_directory(dir.file("lib.mtl"));
+    require_error(dir.write("dir.obj", "# materials\nmtllib lib.mtl \n" + tri), {"line 2", "mtllib 'lib.mtl'"});
+    dir.write("red.mtl", "newmtl red\nKd 1 0 0\n");
+    CHECK(require_read(dir.write("red.obj", "mtllib red.mtl\n" + tri)).num_faces() == 1);
+    CHECK(require_read(dir.write("gone.obj", "mtllib missing.mtl\n" + tri)).num_faces() == 1); // a warning only
+}
+
 TEST_CASE("read_mesh: a 250k-quad OBJ loads well within a second", "[io]")
 {
     TempDir dir;

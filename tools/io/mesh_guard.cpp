@@ -273,6 +273,16 @@ GuardResult guard_obj(std::string_view s)
             if (nv > max_count)
                 return fail(at_line(line) + "more than " + str(max_count) + " vertices");
         }
+        else if (kw == "mtllib")
+        {
+            // OpenMesh takes the rest of the line, trimmed, as one file name.
+            std::string_view name = ln.substr(i);
+            while (!name.empty() && is_blank(name.front()))
+                name.remove_prefix(1);
+            while (!name.empty() && is_blank(name.back()))
+                name.remove_suffix(1);
+            r.references.push_back({line, std::string(name)});
+        }
         else if (kw == "f")
         {
             face.clear();

@@ -34,6 +34,14 @@ struct GuardResult
     std::vector<uint32_t> face_sizes; // per face as the file states it; empty: not known (STL, OM)
     std::vector<uint32_t> face_lines; // per face its 1-based line (text formats); may be empty
     bool binary = false;            // the file is in a binary variant of its format
+    // Other files OpenMesh will open on its own (OBJ "mtllib", as written): the reader checks them
+    // before OpenMesh does, since a name like ../../dev/zero would have it read forever.
+    struct Reference
+    {
+        uint64_t line;
+        std::string name;
+    };
+    std::vector<Reference> references;
 };
 
 GuardResult guard_obj(std::string_view bytes);

@@ -435,6 +435,17 @@ ReadResult read_mesh_impl(const std::string& filename)
     GuardResult g = detail::guard(format, bytes);
     if (!g.error.empty())
         return failed(g.error);
+    for (const GuardResult::Reference& ref : g.references)
+    {
+        // OpenMesh opens the OBJ's directory (up to the last '/') + the name, and reads it to the
+        // end: anything but a regular file (a device, a FIFO, a directory) is refused here.
+        const std::string target = filename.substr(0, filename.rfind('/') + 1) + ref.name;
+        std::error_code rec;
+        const auto rs = std::filesystem::status(target, rec);
+        if (!rec && std::filesystem::exists(rs) && !std::filesystem::is_regular_file(rs))
+            return failed("line " + str(ref.line) + ": mtllib '" + ref.name +
+                          "' is not a regular file (OpenMesh would read it as a material library)");
+    }
 
     RawImporter imp(uint64_t(bytes.size()) + 16);
     imp.reserve_for(g.vertices, g.faces);
