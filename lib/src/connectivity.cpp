@@ -140,6 +140,36 @@ Diagnostic check_faces(uint32_t num_vertices, std::span<const uint32_t> face_siz
     return {};
 }
 
+// check_faces for an all-quad array: the same answers, without per-face size bookkeeping.
+// A clean face costs one OR of range flags and six comparisons; only a face that fails falls
+// back to the general routine, which then names the problem.
+Diagnostic check_quad_faces(uint32_t num_vertices, std::span<const uint32_t> quads)
+{
+    const size_t nf = quads.size() / 4;
+    if (nf == 0) return make(Status::empty);
+    if (quads.size() >= size_t(invalid_index))
+    {
+        Diagnostic d = make(Status::too_large);
+        d.value = uint32_t(std::min<size_t>(quads.size(), invalid_index));
+        return d;
+    }
+    const uint32_t* q = quads.data();
+    for (size_t f = 0; f < nf; ++f, q += 4)
+    {
+        const uint32_t a = q[0], b = q[1], c = q[2], e = q[3];
+        const bool bad = (a >= num_vertices) | (b >= num_vertices) | (c >= num_vertices) | (e >= num_vertices) |
+                         (a == b) | (a == c) | (a == e) | (b == c) | (b == e) | (c == e);
+        if (bad)
+        {
+            const uint32_t four[1] = {4};
+            Diagnostic d = check_faces(num_vertices, four, std::span<const uint32_t>(q, 4), true);
+            d.face = uint32_t(f);
+            return d;
+        }
+    }
+    return {};
+}
+
 // Halfedge navigation for the two layouts that share the topology checks below: quads use
 // pure arithmetic (h = 4f+k), general polygons use offset arrays. The checks are templates
 // over these so the quad path, the hot one, touches no table it does not need.
@@ -193,44 +223,31 @@ void sort_bucket(uint64_t* b, uint64_t* e)
     }
 }
 
-// Matches halfedges into edges by a counting sort on the lower endpoint, then on the other
-// endpoint within each bucket. O(V + H) except for sorting large buckets. Fills twin
-// (invalid_index for a boundary halfedge) and reports the first non-manifold or boundary edge,
-// "first" meaning the one with the lowest halfedge.
+// Matches halfedges into edges. Each halfedge is pushed on a singly linked list headed at its
+// lower endpoint (one pass, no counting sort); each vertex's list, about half its valence times
+// two long, is then sorted by the other endpoint. O(V + H) except for sorting long lists at
+// poles. Fills twin (invalid_index for a boundary halfedge) and reports the first non-manifold
+// or boundary edge, "first" meaning the one with the lowest halfedge.
 template <class Layout>
 Diagnostic match_edges(uint32_t num_vertices, const Layout& m, std::vector<uint32_t>& twin)
 {
     const uint32_t nh = m.num_halfedges();
-    std::vector<uint32_t> start(size_t(num_vertices) + 1, 0);
+    std::vector<uint32_t> head(num_vertices, invalid_index), link(nh);
     for (uint32_t h = 0; h < nh; ++h)
-        ++start[std::min(m.from(h), m.to(h)) + 1];
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    // Scatter in reverse so each bucket ends up in increasing halfedge order, decrementing the
-    // bucket ends: afterwards start[v] is again the beginning of bucket v.
-    std::vector<uint32_t> sorted(nh);
     {
-        std::vector<uint32_t>& end = start; // start[v+1] is bucket v's end until decremented
-        for (uint32_t h = nh; h-- > 0;)
-            sorted[--end[std::min(m.from(h), m.to(h)) + 1] + 0] = h;
+        const uint32_t lo = std::min(m.from(h), m.to(h));
+        link[h] = head[lo];
+        head[lo] = h;
     }
-    // After the reverse scatter, start[v+1] holds bucket v's beginning; shift back by one.
-    std::rotate(start.begin(), start.begin() + 1, start.end());
-    start[num_vertices] = nh;
 
-    twin.assign(nh, invalid_index);
-    uint32_t worst_h = invalid_index; // lowest halfedge on a non-manifold edge
+    twin.resize(nh);
+    uint32_t worst_h = invalid_index, boundary_h = invalid_index;
     std::vector<uint64_t> keys;
     for (uint32_t v = 0; v < num_vertices; ++v)
     {
-        const uint32_t b = start[v], e = start[v + 1];
-        if (b == e) continue;
-        keys.resize(e - b);
-        for (uint32_t i = b; i < e; ++i)
-        {
-            const uint32_t h = sorted[i];
-            const uint32_t other = m.from(h) ^ m.to(h) ^ v;
-            keys[i - b] = (uint64_t(other) << 32) | h;
-        }
+        keys.clear();
+        for (uint32_t h = head[v]; h != invalid_index; h = link[h])
+            keys.push_back((uint64_t(m.from(h) ^ m.to(h) ^ v) << 32) | h);
         sort_bucket(keys.data(), keys.data() + keys.size());
         for (size_t g = 0; g < keys.size();)
         {
@@ -244,8 +261,13 @@ Diagnostic match_edges(uint32_t num_vertices, const Layout& m, std::vector<uint3
                 twin[h0] = h1;
                 twin[h1] = h0;
             }
-            else if (ge - g > 2 && h0 < worst_h)
-                worst_h = h0;
+            else if (ge - g > 2)
+                worst_h = std::min(worst_h, h0);
+            else
+            {
+                twin[h0] = invalid_index;
+                boundary_h = std::min(boundary_h, h0);
+            }
             g = ge;
         }
     }
@@ -254,26 +276,25 @@ Diagnostic match_edges(uint32_t num_vertices, const Layout& m, std::vector<uint3
         Diagnostic d = make(Status::non_manifold_edge);
         d.edge_v0 = std::min(m.from(worst_h), m.to(worst_h));
         d.edge_v1 = std::max(m.from(worst_h), m.to(worst_h));
-        for (uint32_t i = start[d.edge_v0]; i < start[d.edge_v0 + 1]; ++i)
+        for (uint32_t h = head[d.edge_v0]; h != invalid_index; h = link[h])
         {
-            const uint32_t h = sorted[i];
             if (std::max(m.from(h), m.to(h)) != d.edge_v1) continue;
             ++d.value;
-            if (d.faces.size() < 8) d.faces.push_back(m.face(h));
+            d.faces.push_back(m.face(h));
         }
         std::sort(d.faces.begin(), d.faces.end());
+        if (d.faces.size() > 8) d.faces.resize(8);
         d.face = d.faces.front();
         return d;
     }
-    for (uint32_t h = 0; h < nh; ++h)
-        if (twin[h] == invalid_index)
-        {
-            Diagnostic d = make(Status::boundary_edge);
-            d.face = m.face(h);
-            d.edge_v0 = std::min(m.from(h), m.to(h));
-            d.edge_v1 = std::max(m.from(h), m.to(h));
-            return d;
-        }
+    if (boundary_h != invalid_index)
+    {
+        Diagnostic d = make(Status::boundary_edge);
+        d.face = m.face(boundary_h);
+        d.edge_v0 = std::min(m.from(boundary_h), m.to(boundary_h));
+        d.edge_v1 = std::max(m.from(boundary_h), m.to(boundary_h));
+        return d;
+    }
     return {};
 }
 
@@ -420,17 +441,24 @@ Diagnostic check_quad_array(uint32_t num_vertices, size_t n)
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
                            std::span<const uint32_t> indices, QuadMesh& out)
 {
-    Diagnostic d = check_faces(num_vertices, face_sizes, indices, true);
-    if (!d.ok()) return d;
-    return build_from_quads(num_vertices, std::vector<uint32_t>(indices.begin(), indices.end()), out);
+    if (face_sizes.empty()) return make(Status::empty);
+    for (size_t f = 0; f < face_sizes.size(); ++f)
+        if (face_sizes[f] != 4)
+        {
+            Diagnostic d = make(Status::not_quad);
+            d.face = uint32_t(f);
+            d.value = face_sizes[f];
+            return d;
+        }
+    if (indices.size() != 4 * face_sizes.size()) return check_faces(num_vertices, face_sizes, indices, true);
+    return build_quad_mesh(num_vertices, std::vector<uint32_t>(indices.begin(), indices.end()), out);
 }
 
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::vector<uint32_t>&& quads, QuadMesh& out)
 {
     Diagnostic d = check_quad_array(num_vertices, quads.size());
     if (!d.ok()) return d;
-    const std::vector<uint32_t> sizes(quads.size() / 4, 4);
-    d = check_faces(num_vertices, sizes, quads, true);
+    d = check_quad_faces(num_vertices, quads);
     if (!d.ok()) return d;
     return build_from_quads(num_vertices, std::move(quads), out);
 }
