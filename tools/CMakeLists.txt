@@ -9,8 +9,13 @@ target_include_directories(hamstrip_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hamstrip_io PUBLIC hamstrip::core PRIVATE OpenMeshCore)
 hamstrip_warnings(hamstrip_io)
 
-file(GLOB HAMSTRIP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+file(GLOB HAMSTRIP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(hamstrip ${HAMSTRIP_CLI_SOURCES})
 target_link_libraries(hamstrip PRIVATE hamstrip_io hamstrip::core hamstrip::subdiv CLI11::CLI11 nlohmann_json::nlohmann_json)
 hamstrip_warnings(hamstrip)
+# `hamstrip bench` runs the peers in-process: meshoptimizer and OpenMesh's StripifierT.
+find_package(meshoptimizer REQUIRED)
+target_link_libraries(hamstrip PRIVATE meshoptimizer::meshoptimizer OpenMeshCore OpenMeshTools)
+target_compile_definitions(hamstrip PRIVATE HAMSTRIP_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 install(TARGETS hamstrip)

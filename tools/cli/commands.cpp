@@ -12,6 +12,7 @@ std::vector<Command>& commands()
 
 void register_commands(CLI::App& app)
 {
+    register_bench(app);
     register_gen(app);
     register_strip(app);
     register_verify(app);

@@ -24,6 +24,7 @@ std::vector<Command>& commands();
 void register_commands(CLI::App& app);
 int run_selected(CLI::App& app);
 
+void register_bench(CLI::App& app);
 void register_gen(CLI::App& app);
 void register_strip(CLI::App& app);
 void register_verify(CLI::App& app);

@@ -1,0 +1,65 @@
+// `hamstrip bench`: hamstrip's strategies and the peers (meshoptimizer, OpenMesh) on the same
+// meshes in one process, written as docs/results.md and docs/results.json.
+#pragma once
+
+#include <hamstrip/hamstrip.h>
+#include <hamstrip/shapes.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hamstrip::bench
+{
+
+// One rendering order of one mesh: ours (a strip) or a peer's (a list or strips).
+struct OrderResult
+{
+    std::string order;                 // e.g. "cache k=16", "meshopt_optimizeVertexCacheFifo k=32"
+    bool strip = false;                // a single hamstrip strip
+    bool available = true;             // false: the peer cannot handle this mesh (reason in note)
+    std::string note;
+    double acmr[3] = {0, 0, 0};        // FIFO 16 / 32 / 64, from our simulator (cross-checked)
+    double indices_per_triangle = 3;   // 3 for lists; GL strip indices for strips
+    double swaps_per_triangle = 0;     // ours only
+    uint32_t flips = 0, flip_candidates = 0, min_flip_set = 0; // ours only
+    bool fell_back = false;            // ours: JoinCycles needed every face
+    std::vector<double> ms;            // one time per repetition
+};
+
+// The peers, each run on the (v0,v2) triangulation of the quads (peers.cpp).
+// `triangles`: 3T indices; every result's ACMR is checked against meshopt_analyzeVertexCache.
+std::vector<OrderResult> run_peers(const std::vector<uint32_t>& triangles, uint32_t num_vertices, unsigned reps);
+
+// ACMR at 16 / 32 / 64 from fifo_cache_misses, asserted equal to meshopt_analyzeVertexCache(
+// ..., k, 0, 0). Throws std::logic_error on any disagreement. Counts every comparison.
+void measure_acmr(const std::vector<uint32_t>& triangles, uint32_t num_vertices, double acmr[3]);
+uint64_t crosschecks_done();
+
+// Decodes a GL_TRIANGLE_STRIP (degenerate triangles skipped, optional restart index) into a
+// triangle list, as a GPU would draw it.
+std::vector<uint32_t> gl_strip_triangles(const std::vector<uint32_t>& strip, uint32_t restart = invalid_index);
+
+// What `hamstrip bench` runs. A mesh is a file (any format the reader takes) or a generator
+// spec: torus:N:M, cube:L, klein:N:M, genus:G:R.
+struct BenchConfig
+{
+    std::vector<std::string> meshes; // empty: default_meshes(models_dir, quick)
+    std::string models_dir;          // ../shared/models/closed_quad
+    unsigned reps = 3;
+    bool quick = false;              // fewer, smaller meshes and one repetition
+};
+
+std::vector<std::string> default_meshes(const std::string& models_dir, bool quick);
+
+struct BenchOutput
+{
+    std::string markdown, json;
+};
+
+// Runs everything and renders the report; prints progress on stderr. Throws std::runtime_error
+// naming the mesh on a load failure, std::logic_error on a failed cross-check or invalid strip.
+BenchOutput run_bench(const BenchConfig& config);
+
+} // namespace hamstrip::bench
