@@ -7,6 +7,8 @@
 #include <io/obj_writer.h>
 #include <io/strip_file.h>
 
+#include <hamstrip/strategies.h>
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -21,6 +23,8 @@ struct StripOptions
     std::string input, obj_out, strip_out;
     uint64_t seed = 1;
     bool json = false;
+    std::string strategy = "default", traversal = "spiral";
+    uint32_t cache_size = 16;
 };
 
 int run_strip(const StripOptions& o)
@@ -34,8 +38,14 @@ int run_strip(const StripOptions& o)
     const MeshReport report = analyze_mesh(mesh);
     t.analysis = stage.lap();
 
-    std::vector<uint8_t> bits = random_diagonals(mesh.num_faces(), o.seed);
-    const SplitStats split = hamiltonian_split(mesh, bits);
+    StrategyOptions so;
+    so.name = o.strategy;
+    so.seed = o.seed;
+    so.cache_size = o.cache_size;
+    so.traversal = o.traversal == "input" ? Traversal::input : Traversal::spiral;
+    const StrategyResult chosen = run_strategy(mesh, so);
+    const std::vector<uint8_t>& bits = chosen.bits;
+    const SplitStats& split = chosen.split;
     t.split = stage.lap();
     if (split.cycles_after_join != 1)
         throw Error(exit_internal, o.input + ": JoinCycles left " + std::to_string(split.cycles_after_join) +
@@ -51,12 +61,16 @@ int run_strip(const StripOptions& o)
     t.write = stage.lap();
     t.total = total.ms();
 
-    const StripSummary s = summarize(strip, split, "random");
+    const StripSummary s = summarize(strip, split, chosen.name);
     if (o.json)
     {
         nlohmann::json j;
         j["input"] = o.input;
         j["mesh"] = mesh_json(report);
+        j["diagonals"] = {{"components", chosen.components},
+                          {"min_flip_set", chosen.min_flip_set},
+                          {"flip_candidates", chosen.flip_candidates},
+                          {"fell_back", chosen.fell_back}};
         j["strip"] = strip_json(s);
         j["time_ms"] = times_json(t);
         std::printf("%s\n", j.dump(2).c_str());
@@ -76,6 +90,15 @@ void register_strip(CLI::App& app)
     c->add_option("input", o->input, "closed, connected, manifold quad mesh (OBJ, OFF, PLY, STL, OM)")->required();
     c->add_option("-o,--output", o->obj_out, "write the input's vertices and the triangles in strip order (OBJ)");
     c->add_option("--strip", o->strip_out, "write the strip in the .strip format (docs/formats.md)");
+    c->add_option("--strategy", o->strategy, "diagonal strategy (docs/strategies.md); default runs bands")
+        ->capture_default_str()
+        ->check(CLI::IsMember(strategy_names()));
+    c->add_option("--cache-size", o->cache_size, "FIFO size the cache strategy targets")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, 4096u));
+    c->add_option("--traversal", o->traversal, "face traversal of the valence and spiral strategies")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"spiral", "input"}));
     c->add_option("--seed", o->seed, "seed of the random diagonal choice")->capture_default_str();
     c->add_flag("--json", o->json, "print statistics as JSON on stdout");
     commands().push_back({c, [o] { return run_strip(*o); }});
