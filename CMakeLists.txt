@@ -18,6 +18,15 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HamstripWarnings)
 include(GNUInstallDirs)
 
+if(HAMSTRIP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HAMSTRIP_BUILD_FUZZERS needs clang (CC=clang-14 CXX=clang++-14)")
+  endif()
+  # Coverage instrumentation for every hamstrip source; the fuzz targets add the libFuzzer main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(HAMSTRIP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -31,6 +40,9 @@ endif()
 if(HAMSTRIP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HAMSTRIP_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installed CMake package: find_package(hamstrip) gives hamstrip::core and hamstrip::subdiv.

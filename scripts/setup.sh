@@ -8,6 +8,11 @@ PKGS="build-essential cmake ninja-build git pkg-config ca-certificates \
   libcli11-dev nlohmann-json3-dev libtinygltf-dev libstb-dev \
   libmeshoptimizer-dev libosmesa6-dev"
 
+# `setup.sh fuzz` adds clang and its sanitizer/libFuzzer runtime for scripts/fuzz.sh.
+if [ "${1:-}" = "fuzz" ]; then
+  PKGS="$PKGS clang-14 libclang-rt-14-dev"
+fi
+
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
