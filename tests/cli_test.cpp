@@ -4,73 +4,12 @@
 
 #include <io/mesh_reader.h>
 
+#include "cli_support.h"
+
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
-#include <sys/wait.h>
-
+using namespace clitest;
 namespace fs = std::filesystem;
-
-namespace
-{
-
-struct Run
-{
-    int code = -1;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-// A scratch directory per test case, removed afterwards.
-struct TempDir
-{
-    fs::path path;
-    TempDir()
-    {
-        path = fs::temp_directory_path() / ("hamstrip-cli-" + std::to_string(::getpid()) + "-" +
-                                            std::to_string(reinterpret_cast<uintptr_t>(this)));
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-    fs::path operator/(const std::string& name) const { return path / name; }
-};
-
-Run run_cli(const std::string& args, const TempDir& dir)
-{
-    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string cmd = std::string("'") + HAMSTRIP_CLI + "' " + args + " >'" + out.string() + "' 2>'" +
-                            err.string() + "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    Run r;
-    REQUIRE(WIFEXITED(status)); // never a signal
-    r.code = WEXITSTATUS(status);
-    r.out = slurp(out);
-    r.err = slurp(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
-}
-
-void write_text(const fs::path& p, const std::string& text)
-{
-    std::ofstream(p, std::ios::binary) << text;
-}
-
-size_t lines(const std::string& s)
-{
-    return size_t(std::count(s.begin(), s.end(), '\n'));
-}
-
-} // namespace
 
 TEST_CASE("cli strip and verify: generated meshes give one closed strip that verify accepts", "[cli]")
 {
@@ -188,5 +127,43 @@ TEST_CASE("cli strip: bad input gets one line naming the file and the element, a
     {
         const Run r = run_cli("strip", dir);
         CHECK(r.code == 1);
+    }
+}
+
+TEST_CASE("cli policies: --components each and --subdivide-first turn refusals into strips", "[cli]")
+{
+    TempDir dir;
+    const fs::path bad = fs::path(HAMSTRIP_SOURCE_DIR) / "tests" / "data" / "bad";
+    SECTION("two components: refused, naming the flag; with the flag, one verified strip each")
+    {
+        const std::string in = (bad / "two_components.obj").string(), strip = (dir / "tc.strip").string();
+        const Run refused = run_cli("strip '" + in + "'", dir);
+        CHECK(refused.code == 3);
+        CHECK(refused.err.find("--components each") != std::string::npos);
+        const Run r = run_cli("strip '" + in + "' --components each --strip '" + strip + "' --json", dir);
+        REQUIRE(r.code == 0);
+        const nlohmann::json j = nlohmann::json::parse(r.out);
+        CHECK(j["strip"]["strips"] == 2);
+        CHECK(j["mesh"]["components"] == 2);
+        CHECK(j["parts"].size() == 2);
+        CHECK(fs::exists(dir / "tc.0.strip"));
+        CHECK(fs::exists(dir / "tc.1.strip"));
+        CHECK_FALSE(fs::exists(strip));
+        CHECK(run_cli("verify '" + in + "' '" + strip + "' --components each", dir).code == 0);
+        // Each part's strip alone does not cover the whole mesh.
+        CHECK(run_cli("verify '" + in + "' '" + (dir / "tc.0.strip").string() + "'", dir).code == 3);
+    }
+    SECTION("a triangle/quad pyramid: refused, naming the flag; with the flag, its level 1 is stripped")
+    {
+        const std::string in = (bad / "mixed_tri_quad.off").string(), strip = (dir / "p.strip").string();
+        const Run refused = run_cli("strip '" + in + "'", dir);
+        CHECK(refused.code == 3);
+        CHECK(refused.err.find("--subdivide-first") != std::string::npos);
+        const Run r = run_cli("strip '" + in + "' --subdivide-first --strip '" + strip + "' --json", dir);
+        REQUIRE(r.code == 0);
+        const nlohmann::json j = nlohmann::json::parse(r.out);
+        CHECK(j["mesh"]["faces"] == 16); // 4 triangles * 3 + 1 quad * 4 children
+        CHECK(run_cli("verify '" + in + "' '" + strip + "' --subdivide-first", dir).code == 0);
+        CHECK(run_cli("verify '" + in + "' '" + strip + "'", dir).code == 3);
     }
 }

@@ -4,6 +4,11 @@
 #include <io/atomic_file.h>
 #include <io/mesh_reader.h>
 
+#include <hamstrip/subdiv.h>
+
+#include <algorithm>
+#include <filesystem>
+
 namespace hamstrip::cli
 {
 
@@ -20,8 +25,60 @@ QuadMesh to_quad_mesh(const std::string& path, const PolyMesh& mesh)
     const Diagnostic d = build_quad_mesh(mesh.num_vertices(), mesh.face_sizes, mesh.indices, q);
     if (d.ok()) return q;
     std::string hint;
-    if (d.status == Status::not_quad) hint = " (use `hamstrip subdiv` to strip a non-quad cage from level 1)";
+    if (d.status == Status::not_quad)
+        hint = " (use --subdivide-first to strip its Catmull-Clark level 1, or `hamstrip subdiv`)";
+    if (d.status == Status::disconnected) hint = " (use --components each for one strip per component)";
     throw Error(exit_topology, path + ": " + d.message() + hint);
+}
+
+PolyMesh apply_subdivide_first(const std::string& path, PolyMesh mesh, const InputPolicy& policy)
+{
+    if (!policy.subdivide_first ||
+        std::all_of(mesh.face_sizes.begin(), mesh.face_sizes.end(), [](uint32_t n) { return n == 4; }))
+        return mesh;
+    subdiv::RefineOptions options;
+    options.levels = 1;
+    subdiv::Hierarchy h;
+    const std::string error = subdiv::refine_uniform(mesh, options, h);
+    if (!error.empty()) throw Error(exit_topology, path + ": " + error);
+    PolyMesh out;
+    subdiv::Level& l1 = h.levels[1];
+    out.positions = std::move(l1.positions);
+    out.indices = std::move(l1.indices);
+    out.face_sizes.assign(out.indices.size() / 4, 4);
+    return out;
+}
+
+std::vector<PolyMesh> apply_components(const PolyMesh& mesh, const InputPolicy& policy)
+{
+    std::vector<PolyMesh> parts;
+    std::vector<uint32_t> component;
+    const uint32_t n = policy.components_each ? face_components(mesh.face_sizes, mesh.indices, component) : 1;
+    if (n <= 1)
+    {
+        parts.push_back(mesh);
+        return parts;
+    }
+    parts.resize(n);
+    size_t o = 0;
+    for (uint32_t f = 0; f < mesh.num_faces(); ++f)
+    {
+        PolyMesh& p = parts[component[f]];
+        const uint32_t size = mesh.face_sizes[f];
+        p.face_sizes.push_back(size);
+        p.indices.insert(p.indices.end(), mesh.indices.begin() + long(o), mesh.indices.begin() + long(o + size));
+        o += size;
+    }
+    for (PolyMesh& p : parts)
+        p.positions = mesh.positions;
+    return parts;
+}
+
+std::string part_path(const std::string& path, size_t k, size_t n)
+{
+    if (n <= 1) return path;
+    const std::filesystem::path p(path);
+    return (p.parent_path() / (p.stem().string() + "." + std::to_string(k) + p.extension().string())).string();
 }
 
 void write_output(const std::string& path, const std::string& content, const std::string& input)

@@ -59,6 +59,26 @@ PolyMesh load_mesh(const std::string& path);
 // and the first offending element. `hint` is appended (e.g. the flag that would help).
 QuadMesh to_quad_mesh(const std::string& path, const PolyMesh& mesh);
 
+// Input policies (docs/errors.md): results a user may want instead of an error.
+struct InputPolicy
+{
+    bool subdivide_first = false; // non-quad input goes through one Catmull-Clark level first
+    bool components_each = false; // one strip per connected component
+};
+
+// Applies --subdivide-first: a mesh with any non-quad face is replaced by its Catmull-Clark
+// level 1 (OpenSubdiv), which is all quads. Quad meshes are returned unchanged. Throws
+// Error(exit_topology) if the cage cannot be refined.
+PolyMesh apply_subdivide_first(const std::string& path, PolyMesh mesh, const InputPolicy& policy);
+
+// Splits a mesh into its connected components (through shared edges) when --components each
+// is set and there is more than one; otherwise returns the mesh alone. Each part keeps every
+// vertex (indices unchanged), so strips of the parts index the input's vertex buffer.
+std::vector<PolyMesh> apply_components(const PolyMesh& mesh, const InputPolicy& policy);
+
+// The file name of part k of n: "out.strip" -> "out.k.strip" when n > 1, unchanged otherwise.
+std::string part_path(const std::string& path, size_t k, size_t n);
+
 // Writes `content` atomically; throws Error(exit_output). Refuses to overwrite `input`.
 void write_output(const std::string& path, const std::string& content, const std::string& input);
 

@@ -23,56 +23,127 @@ struct StripOptions
     std::string input, obj_out, strip_out;
     uint64_t seed = 1;
     bool json = false;
-    std::string strategy = "default", traversal = "spiral";
+    std::string strategy = "default", traversal = "spiral", components = "one";
     uint32_t cache_size = 16;
+    bool subdivide_first = false;
 };
 
-int run_strip(const StripOptions& o)
+// One closed strip for one validated part of the input.
+struct PartResult
 {
-    Timer total, stage;
-    StageTimes t;
-    const PolyMesh poly = load_mesh(o.input);
-    t.load = stage.lap();
+    MeshReport report;
+    StrategyResult chosen;
+    Strip strip;
+};
+
+PartResult strip_part(const StripOptions& o, const PolyMesh& poly, StageTimes& t, Timer& stage)
+{
+    PartResult r;
     const QuadMesh mesh = to_quad_mesh(o.input, poly);
-    t.connectivity = stage.lap();
-    const MeshReport report = analyze_mesh(mesh);
-    t.analysis = stage.lap();
+    t.connectivity += stage.lap();
+    r.report = analyze_mesh(mesh);
+    t.analysis += stage.lap();
 
     StrategyOptions so;
     so.name = o.strategy;
     so.seed = o.seed;
     so.cache_size = o.cache_size;
     so.traversal = o.traversal == "input" ? Traversal::input : Traversal::spiral;
-    const StrategyResult chosen = run_strategy(mesh, so);
-    const std::vector<uint8_t>& bits = chosen.bits;
-    const SplitStats& split = chosen.split;
-    t.split = stage.lap();
-    if (split.cycles_after_join != 1)
-        throw Error(exit_internal, o.input + ": JoinCycles left " + std::to_string(split.cycles_after_join) +
+    r.chosen = run_strategy(mesh, so);
+    t.split += stage.lap();
+    if (r.chosen.split.cycles_after_join != 1)
+        throw Error(exit_internal, o.input + ": JoinCycles left " + std::to_string(r.chosen.split.cycles_after_join) +
                                        " cycles (S = F must always succeed)");
-    Strip strip;
-    if (!extract_strip(mesh, bits, strip))
+    if (!extract_strip(mesh, r.chosen.bits, r.strip))
         throw Error(exit_internal, o.input + ": the split does not define a single cycle");
-    t.strip = stage.lap();
+    t.strip += stage.lap();
+    return r;
+}
 
-    if (!o.obj_out.empty())
-        write_output(o.obj_out, io::obj_text(poly.positions, {}, strip.triangles, 3), o.input);
-    if (!o.strip_out.empty()) write_output(o.strip_out, io::format_strip(to_strip_file(strip)), o.input);
+nlohmann::json diagonals_json(const StrategyResult& c)
+{
+    return {{"components", c.components},
+            {"min_flip_set", c.min_flip_set},
+            {"flip_candidates", c.flip_candidates},
+            {"fell_back", c.fell_back}};
+}
+
+int run_strip(const StripOptions& o)
+{
+    Timer total, stage;
+    StageTimes t;
+    const InputPolicy policy{o.subdivide_first, o.components == "each"};
+    const PolyMesh poly = apply_subdivide_first(o.input, load_mesh(o.input), policy);
+    t.load = stage.lap();
+    const std::vector<PolyMesh> parts = apply_components(poly, policy);
+    std::vector<PartResult> results;
+    for (const PolyMesh& part : parts)
+        results.push_back(strip_part(o, part, t, stage));
+
+    // Outputs: the triangles of every part in strip order in one OBJ over the (possibly
+    // subdivided) input's vertices, and one .strip per part ("out.k.strip" for several parts).
+    std::vector<uint32_t> all_triangles;
+    for (const PartResult& r : results)
+        all_triangles.insert(all_triangles.end(), r.strip.triangles.begin(), r.strip.triangles.end());
+    if (!o.obj_out.empty()) write_output(o.obj_out, io::obj_text(poly.positions, {}, all_triangles, 3), o.input);
+    if (!o.strip_out.empty())
+        for (size_t k = 0; k < results.size(); ++k)
+            write_output(part_path(o.strip_out, k, results.size()),
+                         io::format_strip(to_strip_file(results[k].strip)), o.input);
     t.write = stage.lap();
     t.total = total.ms();
 
-    const StripSummary s = summarize(strip, split, chosen.name);
+    // One part: its own figures. Several: the strips' figures added up, and ACMR over their
+    // concatenation, since that is the order a renderer would draw them in.
+    StripSummary s = summarize(results[0].strip, results[0].chosen.split, results[0].chosen.name);
+    MeshReport report = results[0].report;
+    if (results.size() > 1)
+    {
+        Strip joined;
+        joined.num_vertices = poly.num_vertices();
+        SplitStats split{};
+        report = MeshReport{};
+        report.vertices = poly.num_vertices();
+        report.orientable = report.consistently_oriented = report.two_colorable = true;
+        report.genus = 0;
+        for (const PartResult& r : results)
+        {
+            joined.triangle_ids.insert(joined.triangle_ids.end(), r.strip.triangle_ids.begin(),
+                                       r.strip.triangle_ids.end());
+            joined.triangles.insert(joined.triangles.end(), r.strip.triangles.begin(), r.strip.triangles.end());
+            joined.swaps.insert(joined.swaps.end(), r.strip.swaps.begin(), r.strip.swaps.end());
+            joined.gl.insert(joined.gl.end(), r.strip.gl.begin(), r.strip.gl.end());
+            split.cycles_before_join += r.chosen.split.cycles_before_join;
+            split.flips += r.chosen.split.flips;
+            report.faces += r.report.faces;
+            report.edges += r.report.edges;
+            report.used_vertices += r.report.used_vertices;
+            report.euler += r.report.euler;
+            report.orientable = report.orientable && r.report.orientable;
+            report.consistently_oriented = report.consistently_oriented && r.report.consistently_oriented;
+            report.two_colorable = report.two_colorable && r.report.two_colorable;
+            report.genus = r.report.genus < 0 || report.genus < 0 ? -1 : report.genus + r.report.genus;
+        }
+        report.components = uint32_t(results.size());
+        s = summarize(joined, split, results[0].chosen.name);
+        s.strips = uint32_t(results.size());
+    }
     if (o.json)
     {
         nlohmann::json j;
         j["input"] = o.input;
         j["mesh"] = mesh_json(report);
-        j["diagonals"] = {{"components", chosen.components},
-                          {"min_flip_set", chosen.min_flip_set},
-                          {"flip_candidates", chosen.flip_candidates},
-                          {"fell_back", chosen.fell_back}};
+        j["diagonals"] = diagonals_json(results[0].chosen);
         j["strip"] = strip_json(s);
         j["time_ms"] = times_json(t);
+        if (results.size() > 1)
+        {
+            j["parts"] = nlohmann::json::array();
+            for (const PartResult& r : results)
+                j["parts"].push_back({{"mesh", mesh_json(r.report)},
+                                      {"diagonals", diagonals_json(r.chosen)},
+                                      {"strip", strip_json(summarize(r.strip, r.chosen.split, r.chosen.name))}});
+        }
         std::printf("%s\n", j.dump(2).c_str());
     }
     else
@@ -100,6 +171,12 @@ void register_strip(CLI::App& app)
         ->capture_default_str()
         ->check(CLI::IsMember({"spiral", "input"}));
     c->add_option("--seed", o->seed, "seed of the random diagonal choice")->capture_default_str();
+    c->add_option("--components", o->components,
+                  "'each': one strip per connected component (files out.K.strip) instead of an error")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"one", "each"}));
+    c->add_flag("--subdivide-first", o->subdivide_first,
+                "refine non-quad input once with Catmull-Clark (OpenSubdiv) and strip level 1");
     c->add_flag("--json", o->json, "print statistics as JSON on stdout");
     commands().push_back({c, [o] { return run_strip(*o); }});
 }

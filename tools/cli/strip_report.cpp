@@ -77,8 +77,8 @@ void print_summary(const std::string& input, const MeshReport& r, const StripSum
                 (long long)r.euler, r.orientable ? "orientable" : "non-orientable",
                 r.genus >= 0 ? (", genus " + std::to_string(r.genus)).c_str() : "",
                 r.two_colorable ? "2-colourable" : "not 2-colourable");
-    std::printf("  strip     %u triangles in 1 closed strip (%s diagonals): %u cycles before joining, %u flips\n",
-                s.triangles, s.strategy.c_str(), s.cycles_before_join, s.flips);
+    std::printf("  strip     %u triangles in %u closed strip%s (%s diagonals): %u cycles before joining, %u flips\n",
+                s.triangles, s.strips, s.strips == 1 ? "" : "s", s.strategy.c_str(), s.cycles_before_join, s.flips);
     std::printf("  cache     ACMR %.3f / %.3f / %.3f at FIFO 16 / 32 / 64\n", s.acmr16, s.acmr32, s.acmr64);
     std::printf("  GL strip  %.3f indices per triangle (%.3f swaps per triangle)\n", s.gl_indices_per_triangle,
                 s.swaps_per_triangle);

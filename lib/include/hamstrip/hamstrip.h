@@ -99,6 +99,14 @@ Diagnostic validate_polygon_mesh(uint32_t num_vertices, std::span<const uint32_t
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::vector<uint32_t>&& quads, QuadMesh& out);
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> quads, QuadMesh& out);
 
+// Connected components of a polygon list through shared edges (any face sizes; no validation
+// beyond what indexing needs: sizes must add up to indices.size()). component[f] numbers the
+// components 0.. in order of their lowest face. Returns the number of components.
+// O(H log H) in the number of face corners H (a sort of edge keys); used by the CLI's
+// `--components each` policy, not by the strip pipeline.
+uint32_t face_components(std::span<const uint32_t> face_sizes, std::span<const uint32_t> indices,
+                         std::vector<uint32_t>& component);
+
 // Topological facts about a validated mesh (topology_report.cpp).
 struct MeshReport
 {
