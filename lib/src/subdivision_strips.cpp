@@ -8,6 +8,8 @@
 // with exactly one U-turn, and a strip with one U-turn runs once round the coarse strip on one
 // strand and back on the other: every coarse triangle is passed twice, about T/2 apart.
 #include "hamstrip/subdivision.h"
+#include "hamstrip/strategies.h"
+#include "subdivision_detail.h"
 
 #include <algorithm>
 #include <cassert>
@@ -29,10 +31,16 @@ const char* fine_strategy_name(FineStrategy s)
     return "unknown";
 }
 
+std::span<const FineStrategy> fine_strategies()
+{
+    static constexpr FineStrategy all[] = {FineStrategy::parallel, FineStrategy::orthogonal, FineStrategy::hier,
+                                           FineStrategy::fresh, FineStrategy::native};
+    return all;
+}
+
 bool parse_fine_strategy(const std::string& name, FineStrategy& out)
 {
-    for (FineStrategy s : {FineStrategy::parallel, FineStrategy::orthogonal, FineStrategy::hier, FineStrategy::fresh,
-                           FineStrategy::native})
+    for (FineStrategy s : fine_strategies())
         if (name == fine_strategy_name(s))
         {
             out = s;
@@ -51,20 +59,6 @@ inline uint32_t relative_slot(uint32_t c, std::span<const uint8_t> coarse_bits)
     return ((c & 3u) - coarse_bits[c >> 2]) & 3u;
 }
 
-// JoinCycles over S, widened to every face if S does not suffice (never a broken strip).
-void join(const QuadMesh& mesh, LevelSplit& out, const std::vector<uint32_t>& S)
-{
-    out.flip_candidates = uint32_t(S.size());
-    out.split = hamiltonian_split(mesh, out.bits, S);
-    if (out.split.cycles_after_join > 1)
-    {
-        const SplitStats more = hamiltonian_split(mesh, out.bits);
-        out.widened = mesh.num_faces() - out.flip_candidates;
-        out.split.flips += more.flips;
-        out.split.cycles_after_join = more.cycles_after_join;
-    }
-}
-
 void count_inheritance(LevelSplit& out, std::span<const uint8_t> coarse_bits)
 {
     const uint32_t nf = uint32_t(out.bits.size());
@@ -72,7 +66,7 @@ void count_inheritance(LevelSplit& out, std::span<const uint8_t> coarse_bits)
     for (uint32_t c = 0; c < nf; ++c)
     {
         const uint8_t d = coarse_bits[c >> 2];
-        if ((relative_slot(c, coarse_bits) & 1u) == 0)
+        if (is_inherited_child(c, coarse_bits))
         {
             ++out.inherited;
             out.inherited_kept += out.bits[c] == d;
@@ -84,6 +78,33 @@ void count_inheritance(LevelSplit& out, std::span<const uint8_t> coarse_bits)
 
 } // namespace
 
+namespace detail
+{
+
+// JoinCycles over S, widened to every face if S does not suffice (never a broken strip).
+void join_restricted(const QuadMesh& mesh, LevelSplit& out, std::span<const uint32_t> S)
+{
+    out.flip_candidates = uint32_t(S.size());
+    if (S.empty())
+    {
+        // hamiltonian_split reads an empty S as S = F: only a mesh that is one cycle already
+        // may skip the join.
+        out.split.cycles_before_join = out.split.cycles_after_join = count_cycles(mesh, out.bits);
+        out.split.flips = 0;
+    }
+    else
+        out.split = hamiltonian_split(mesh, out.bits, S);
+    if (out.split.cycles_after_join > 1)
+    {
+        const SplitStats more = hamiltonian_split(mesh, out.bits);
+        out.widened = mesh.num_faces() - out.flip_candidates;
+        out.split.flips += more.flips;
+        out.split.cycles_after_join = more.cycles_after_join;
+    }
+}
+
+} // namespace detail
+
 LevelSplit split_base_level(const QuadMesh& mesh, std::vector<uint8_t> base)
 {
     assert(base.size() == mesh.num_faces());
@@ -94,14 +115,18 @@ LevelSplit split_base_level(const QuadMesh& mesh, std::vector<uint8_t> base)
     return out;
 }
 
+LevelSplit split_base_level(const QuadMesh& mesh, FineStrategy strategy, LevelOptions& options)
+{
+    if (strategy == FineStrategy::native) return split_base_level(mesh, std::vector<uint8_t>(mesh.num_faces(), 0));
+    return detail::base_band_split(mesh, options);
+}
+
 LevelSplit split_fine_level(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, FineStrategy strategy,
-                            std::span<const uint8_t> base)
+                            LevelOptions& options)
 {
     const uint32_t nf = fine.num_faces();
     assert(nf == 4 * coarse_bits.size());
     LevelSplit out;
-    out.bits.resize(nf);
-    std::vector<uint32_t> S;
     switch (strategy)
     {
     case FineStrategy::parallel:
@@ -110,47 +135,58 @@ LevelSplit split_fine_level(const QuadMesh& fine, std::span<const uint8_t> coars
         // Sec. 9: inherited children keep d; the others take d (parallel) or 1-d (orthogonal).
         // Only the non-inherited children may flip: each coarse triangle holds exactly one.
         const uint8_t other = strategy == FineStrategy::orthogonal ? 1 : 0;
+        out.bits.resize(nf);
+        std::vector<uint32_t> S;
         S.reserve(nf / 2);
         for (uint32_t c = 0; c < nf; ++c)
         {
             const uint8_t d = coarse_bits[c >> 2];
-            const bool inherited = (relative_slot(c, coarse_bits) & 1u) == 0;
+            const bool inherited = is_inherited_child(c, coarse_bits);
             out.bits[c] = inherited ? d : uint8_t(d ^ other);
             if (!inherited) S.push_back(c);
         }
-        join(fine, out, S);
+        detail::join_restricted(fine, out, S);
         break;
     }
     case FineStrategy::native:
-        std::fill(out.bits.begin(), out.bits.end(), uint8_t(0));
+        out.bits.assign(nf, 0);
         out.flip_candidates = nf;
         out.split = hamiltonian_split(fine, out.bits);
         break;
     case FineStrategy::fresh:
-        assert(base.size() == nf);
-        out.bits.assign(base.begin(), base.end());
-        out.flip_candidates = nf;
-        out.split = hamiltonian_split(fine, out.bits);
-        break;
-    case FineStrategy::hier:
     {
-        // Start from the inherited diagonals (parallel in the non-inherited children) and steer
-        // them towards the fine-level target `base`: a child is flipped only where the target
-        // disagrees with what it inherited. The join then flips only non-inherited children and
-        // the children that were steered, so inherited diagonals the target agrees with are
-        // never touched. docs/subdivision.md explains why a local target keeps most of them.
-        assert(base.size() == nf);
-        for (uint32_t c = 0; c < nf; ++c)
-        {
-            const uint8_t d = coarse_bits[c >> 2];
-            const bool inherited = (relative_slot(c, coarse_bits) & 1u) == 0;
-            out.bits[c] = base[c];
-            if (!inherited || base[c] != d) S.push_back(c);
-        }
-        join(fine, out, S);
+        StrategyResult r = cache_strategy(fine, options.cache_size);
+        out.bits = std::move(r.bits);
+        out.split = r.split;
+        out.flip_candidates = r.flip_candidates;
+        out.widened = r.fell_back ? nf - r.flip_candidates : 0;
         break;
     }
+    case FineStrategy::hier:
+        out = detail::hier_fine_split(fine, coarse_bits, options.plan, options.cache_size);
+        break;
     }
+    count_inheritance(out, coarse_bits);
+    return out;
+}
+
+LevelSplit steer_inherited(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, std::span<const uint8_t> target)
+{
+    const uint32_t nf = fine.num_faces();
+    assert(nf == 4 * coarse_bits.size() && target.size() == nf);
+    LevelSplit out;
+    out.bits.resize(nf);
+    std::vector<uint32_t> S;
+    S.reserve(nf / 2 + nf / 8);
+    for (uint32_t c = 0; c < nf; ++c)
+    {
+        const uint8_t d = coarse_bits[c >> 2];
+        const bool inherited = is_inherited_child(c, coarse_bits);
+        out.bits[c] = target[c];
+        if (!inherited || target[c] != d) S.push_back(c);
+        out.steered += inherited && target[c] != d;
+    }
+    detail::join_restricted(fine, out, S);
     count_inheritance(out, coarse_bits);
     return out;
 }

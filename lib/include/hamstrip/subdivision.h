@@ -28,14 +28,16 @@ enum class FineStrategy : uint8_t
 {
     parallel,   // every child takes the coarse bit d (figure 16A), join by flipping non-inherited children
     orthogonal, // non-inherited children take 1-d (U-turns), join by flipping non-inherited children
-    hier,       // local and coherent: see subdivision_hier.cpp and docs/subdivision.md
-    fresh,      // ignore the coarse level: split from scratch with the base strategy
+    hier,       // nested band layout steered from the inherited diagonals: subdivision_hier.cpp
+    fresh,      // ignore the coarse level: split from scratch with the `cache` strategy
     native,     // every fine quad on its own (0,2) diagonal, joined over S = F
 };
 
 const char* fine_strategy_name(FineStrategy s);
 // Parses a name as written by fine_strategy_name; false if unknown.
 bool parse_fine_strategy(const std::string& name, FineStrategy& out);
+// parallel, orthogonal, hier, fresh, native.
+std::span<const FineStrategy> fine_strategies();
 
 // The diagonals of one level and how they came about.
 struct LevelSplit
@@ -47,18 +49,62 @@ struct LevelSplit
     uint32_t inherited = 0;           // children on a coarse diagonal (2 per coarse face); 0 on a base level
     uint32_t inherited_kept = 0;      // of those, how many keep the coarse bit
     uint32_t u_turns = 0;             // non-inherited children whose bit is orthogonal (1-d)
+    uint32_t steered = 0;             // hier: inherited children set to the band layout's other diagonal
 };
 
-// Base-level split (level 0 of a quad cage, or level 1 of a non-quad cage): the strategy's own
-// diagonals joined over S = F. `base` is the diagonal choice to start from (one bit per face).
+// The band layout hier carries down the levels (subdivision_hier.cpp): the banded comb trees
+// of strategy_bands.cpp drawn on one BFS level field whose source is the same vertex on every
+// level (a coarse vertex keeps its index), so that the fields nest.
+struct BandPlan
+{
+    uint32_t source = invalid_index; // BFS source vertex (the base level's far vertex)
+    uint32_t width = 0;              // odd band width W of the last hier level (0 before one)
+    std::vector<uint32_t> field;     // BFS level of every vertex of the last strip level
+};
+
+// Everything a level's split may need besides the meshes.
+struct LevelOptions
+{
+    uint32_t cache_size = 16; // FIFO size that fresh (`cache`) and hier tune their band width for
+    BandPlan plan;            // hier's state, set by split_base_level and each hier fine level
+};
+
+// Base-level split (level 0 of a quad cage, or level 1 of a non-quad cage). parallel,
+// orthogonal, hier and fresh all start from the same split, the `cache` strategy's band layout
+// (strategies.h), so that their fine levels differ only by the inheritance rule; it also fixes
+// options.plan (the source and the winning width) when options.plan.source is unset.
+// native starts from all-zero bits joined over S = F. Always a single cycle.
+LevelSplit split_base_level(const QuadMesh& mesh, FineStrategy strategy, LevelOptions& options);
+
+// Base-level split from given initial bits, joined over S = F.
 LevelSplit split_base_level(const QuadMesh& mesh, std::vector<uint8_t> base);
 
-// Fine level from the coarse bits. fine.num_faces() must be 4 * coarse_bits.size().
-// `base` is used by fresh (as the whole choice) and by hier (as the fine-level target that the
-// inherited diagonals are steered towards); it may be empty for the other strategies.
-// Always returns a single cycle: if a restricted S does not suffice it is widened (counted).
+// Fine level from the coarse bits. fine.num_faces() must be 4 * coarse_bits.size(), with the
+// child rule of subdiv.h (child k of coarse face f is fine face 4f + k). fresh reads
+// options.cache_size; hier reads and advances options.plan (the coarse level's field must be
+// there: split_base_level or the previous hier level put it there). Always returns a single
+// cycle: if a restricted S does not suffice it is widened to every face (counted in `widened`).
 LevelSplit split_fine_level(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, FineStrategy strategy,
-                            std::span<const uint8_t> base = {});
+                            LevelOptions& options);
+
+// The BFS level field of a fine level from its coarse level's, without a search: Catmull-Clark
+// refinement doubles graph distances between coarse vertices, so a coarse vertex gets 2 phi, an
+// edge point 2 min + 1 over its edge's ends and a face point 2 min + 2 over its face's corners
+// (the minimum runs over the coarse corners, read off the fine children by the child rule).
+// Equal to vertex_levels(fine, source) for a coarse source (tests/subdivision_test.cpp). O(F).
+std::vector<uint32_t> nested_field(const QuadMesh& fine, std::span<const uint32_t> coarse_field);
+
+// The steering step of hier, exposed for tests: start from the inherited diagonals (parallel
+// in the non-inherited children), set every child to `target` where they differ, and join
+// over S = {non-inherited children} + {inherited children the target changed}.
+LevelSplit steer_inherited(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, std::span<const uint8_t> target);
+
+// True when fine child c lies on its parent's diagonal (children d and d+2 of a coarse face
+// with bit d), i.e. it inherits the coarse diagonal.
+inline bool is_inherited_child(uint32_t c, std::span<const uint8_t> coarse_bits)
+{
+    return ((c - coarse_bits[c >> 2]) & 1u) == 0;
+}
 
 // For every coarse triangle (2f + t), the positions of its fine triangles along the fine strip.
 // The pass span of a coarse triangle is the shortest cyclic window of the fine strip holding all

@@ -1,0 +1,209 @@
+// `hier`: a fine-level strip that is valid, keeps most inherited diagonals and stays local
+// (paper sec. 9 and figure 16; the layout is the banded comb trees of strategy_bands.cpp,
+// paper sec. 6.3 and 7.1, drawn on a level field that nests across levels).
+//
+// Why the paper's rule cannot be local (docs/subdivision.md): with every inherited diagonal
+// kept, each coarse triangle is crossed by exactly two fine strands, and flips restricted to
+// the non-inherited children leave one U-turn, so the two strands are the two halves of one
+// loop round the whole coarse strip. A local fine strip must flip some inherited children.
+// hier chooses which ones with a layout that nests:
+//
+//   * The comb is drawn on the BFS level field phi of one source vertex, the same vertex on
+//     every level. Refinement doubles distances between coarse vertices (nested_field), so a
+//     coarse radial diagonal (ends two levels apart: a tooth) splits into two radial fine
+//     diagonals, and the coarse spines at levels kW become fine spines at levels 2kW: for an
+//     odd W those are spine levels of the same W again. Every fine level is 2-colourable, its
+//     red class (colour 0) being the coarse vertices and face points, and every inherited
+//     diagonal is red: the red tree of the fine comb can be the coarse comb, refined.
+//   * What the fine comb needs in addition is a black spine between every two coarse ones, at
+//     the odd levels (2k+1)W, where it crosses coarse teeth: one inherited child per tooth.
+//   * Within each class and distance from the spine (the comb's own offer order), inherited
+//     diagonals are offered to the red spanning tree first, so that every tie the comb leaves
+//     open is decided for the coarse choice.
+//
+// The flip set S is {non-inherited children} + {inherited children whose comb diagonal
+// differs}. The comb on a 2-colourable level is a single cycle with no flip (sec. 6.3), so
+// JoinCycles over S finds nothing to join; it still runs, and widens to S = F if it ever had
+// to, so no broken strip can come out.
+//
+// The band width starts as the base level's (the `cache` strategy's choice) and is kept from
+// level to level while it costs at most hier_width_tolerance more FIFO misses than the best
+// candidate width for the cache; otherwise the best candidate takes over. Levels of more than
+// hier_frozen_width_faces faces keep it without a simulation.
+#include "hamstrip/strategies.h"
+#include "hamstrip/subdivision.h"
+#include "subdivision_detail.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace hamstrip
+{
+namespace
+{
+
+// Relative extra FIFO misses the coarse level's width may cost and still be kept.
+constexpr double hier_width_tolerance = 0.01;
+
+// Above this many faces a level keeps the coarse level's width without simulating the others:
+// by then the best width has stopped changing from level to level (docs/subdivision.md), and
+// each simulated candidate costs a whole comb, strip and FIFO run.
+constexpr uint32_t hier_frozen_width_faces = 1u << 16;
+
+// The offer order of strategy_bands.cpp for a diagonal whose ends lie on levels pu and pv,
+// restricted to what a red diagonal of a 2-colourable field can be (both ends of one parity,
+// so the colour phase is the same for all), with `inherited` as the last tie-break.
+uint32_t comb_key(uint32_t pu, uint32_t pv, uint32_t w, bool inherited)
+{
+    enum : uint32_t { spine, tooth, side, bridge, irregular };
+    const uint32_t lo = std::min(pu, pv), spread = std::max(pu, pv) - lo;
+    uint32_t cls = irregular;
+    if (spread == 0)
+        cls = lo % w == 0 ? spine : side;
+    else if (spread == 2)
+        cls = (lo + 1) % w == 0 ? bridge : tooth;
+    // Distance from the diagonal's own colour's spine: teeth grow outward from it.
+    const uint32_t m = lo % (2 * w), own = (lo & 1u) ? (m + w) % (2 * w) : m;
+    const uint32_t from_spine = std::min(own, 2 * w - own);
+    return ((cls * (w + 1) + from_spine) << 1) | (inherited ? 0u : 1u);
+}
+
+// The comb of width w on the fine level, red tree first (sec. 6.3): zero flips.
+std::vector<uint8_t> nested_comb(const QuadMesh& fine, std::span<const uint8_t> coarse_bits,
+                                 std::span<const uint32_t> phi, uint32_t w, std::vector<uint32_t>& keys)
+{
+    const uint32_t nf = fine.num_faces();
+    keys.resize(2 * size_t(nf));
+    const uint32_t* corners = fine.corners.data();
+    for (uint32_t c = 0; c < nf; ++c)
+    {
+        const uint32_t* q = corners + 4 * c;
+        const uint8_t d = coarse_bits[c >> 2];
+        const bool on_coarse_diagonal = is_inherited_child(c, coarse_bits);
+        for (uint32_t b = 0; b < 2; ++b)
+            keys[2 * c + b] = comb_key(phi[q[b]], phi[q[b + 2]], w, on_coarse_diagonal && b == d);
+    }
+    return two_colorable_split(fine, keys);
+}
+
+} // namespace
+
+std::vector<uint32_t> nested_field(const QuadMesh& fine, std::span<const uint32_t> coarse_field)
+{
+    const uint32_t nf = fine.num_faces();
+    std::vector<uint32_t> phi(fine.num_vertices, invalid_index);
+    const uint32_t* corners = fine.corners.data();
+    for (uint32_t f = 0; 4 * f < nf; ++f)
+    {
+        // Child 4f+k holds coarse corner p_k at its slot k, edge points of p_k p_{k+1} and
+        // p_{k-1} p_k at slots k+1 and k+3, and the face point at slot k+2.
+        uint32_t p[4], lo = invalid_index;
+        for (uint32_t k = 0; k < 4; ++k)
+            p[k] = coarse_field[corners[4 * (4 * f + k) + k]], lo = std::min(lo, p[k]);
+        for (uint32_t k = 0; k < 4; ++k)
+        {
+            const uint32_t* q = corners + 4 * (4 * f + k);
+            phi[q[k]] = 2 * p[k];
+            phi[q[(k + 1) & 3u]] = 2 * std::min(p[k], p[(k + 1) & 3u]) + 1;
+            phi[q[(k + 2) & 3u]] = 2 * lo + 2;
+        }
+    }
+    return phi;
+}
+
+namespace detail
+{
+
+LevelSplit base_band_split(const QuadMesh& mesh, LevelOptions& options)
+{
+    // The `cache` strategy's choice (strategy_cache.cpp), made here so that its width is known:
+    // band_diagonals at each candidate width for the FIFO, split, simulated, the fewest misses
+    // kept. parallel, orthogonal, hier and fresh share this base level; hier nests its field
+    // and its width on it.
+    LevelSplit out;
+    uint64_t best_misses = ~uint64_t(0);
+    uint32_t best_width = 0;
+    Strip strip;
+    for (uint32_t w : band_widths_for_cache(options.cache_size))
+    {
+        StrategyResult r = finish_split(mesh, band_diagonals(mesh, {w}), "cache");
+        if (!extract_strip(mesh, r.bits, strip)) continue; // finish_split always ends with one cycle
+        const uint64_t misses = fifo_cache_misses(strip.triangles, mesh.num_vertices, options.cache_size);
+        if (misses >= best_misses) continue;
+        best_misses = misses, best_width = std::max(3u, w | 1u);
+        out.bits = std::move(r.bits);
+        out.split = r.split;
+        out.flip_candidates = r.flip_candidates;
+        out.widened = r.fell_back ? mesh.num_faces() - r.flip_candidates : 0;
+    }
+
+    // The band layout's source: the first farthest vertex from corner 0 (strategy_bands.cpp).
+    BandPlan& plan = options.plan;
+    const std::vector<uint32_t> from0 = vertex_levels(mesh, mesh.corners[0]);
+    uint32_t far = mesh.corners[0];
+    for (uint32_t v = 0; v < mesh.num_vertices; ++v)
+        if (from0[v] != invalid_index && from0[v] > from0[far]) far = v;
+    plan.source = far;
+    plan.field = vertex_levels(mesh, far);
+    plan.width = best_width;
+    return out;
+}
+
+LevelSplit hier_fine_split(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, BandPlan& plan,
+                           uint32_t cache_size)
+{
+    assert(plan.source < fine.num_vertices && !plan.field.empty() && plan.field.size() <= fine.num_vertices);
+    std::vector<uint32_t> phi = nested_field(fine, plan.field);
+
+    // Candidate widths for the FIFO, each simulated. The coarse level's width is kept while it
+    // costs at most hier_width_tolerance more misses than the best: with the same odd W the
+    // fine spines at levels 2kW are the coarse spines, so changing W changes every spine.
+    std::vector<uint32_t> keys;
+    std::vector<uint8_t> best_bits;
+    struct Candidate
+    {
+        uint32_t width;
+        uint64_t misses;
+        std::vector<uint8_t> bits;
+    };
+    std::vector<Candidate> candidates;
+    std::vector<uint32_t> widths = band_widths_for_cache(cache_size);
+    if (plan.width != 0 && fine.num_faces() > hier_frozen_width_faces)
+        widths.assign(1, plan.width); // large level: the coarse width, simulated no more
+    else if (plan.width != 0 && std::find(widths.begin(), widths.end(), plan.width) == widths.end())
+        widths.push_back(plan.width);
+    uint64_t best_misses = ~uint64_t(0);
+    Strip strip;
+    for (uint32_t w : widths)
+    {
+        w = std::max(3u, w | 1u);
+        std::vector<uint8_t> bits = nested_comb(fine, coarse_bits, phi, w, keys);
+        if (bits.empty() || !extract_strip(fine, bits, strip)) continue; // not 2-colourable: not a CC level
+        const uint64_t misses = fifo_cache_misses(strip.triangles, fine.num_vertices, cache_size);
+        best_misses = std::min(best_misses, misses);
+        candidates.push_back({w, misses, std::move(bits)});
+    }
+    const Candidate* pick = nullptr;
+    for (const Candidate& c : candidates)
+        if (!pick || c.misses < pick->misses) pick = &c;
+    for (const Candidate& c : candidates)
+        if (c.width == plan.width && double(c.misses) <= double(best_misses) * (1.0 + hier_width_tolerance)) pick = &c;
+    uint32_t width = 0;
+    if (pick) width = pick->width, best_bits = pick->bits;
+    if (best_bits.empty())
+    {
+        // Only a level that is not 2-colourable gets here (never a Catmull-Clark level): the
+        // inherited diagonals alone, joined over every face.
+        best_bits.resize(fine.num_faces());
+        for (uint32_t c = 0; c < fine.num_faces(); ++c)
+            best_bits[c] = coarse_bits[c >> 2];
+        width = 0;
+    }
+    LevelSplit out = steer_inherited(fine, coarse_bits, best_bits);
+    plan.width = width;
+    plan.field = std::move(phi);
+    return out;
+}
+
+} // namespace detail
+} // namespace hamstrip
