@@ -17,9 +17,12 @@
 //     diagonal is red: the red tree of the fine comb can be the coarse comb, refined.
 //   * What the fine comb needs in addition is a black spine between every two coarse ones, at
 //     the odd levels (2k+1)W, where it crosses coarse teeth: one inherited child per tooth.
-//   * Within each class and distance from the spine (the comb's own offer order), inherited
-//     diagonals are offered to the red spanning tree first, so that every tie the comb leaves
-//     open is decided for the coarse choice.
+//   * So hier needs no preference for the inherited diagonals: it keeps them by drawing the
+//     fine comb on the nested field with the coarse width. (The `cache` strategy run afresh on
+//     each level happens to draw the same comb whenever it picks the same width: its double
+//     sweep from corner 0 ends at the same coarse vertex on every level. hier does not rely on
+//     that: the source is fixed once, the field is derived rather than searched, and the width
+//     is kept unless another one is clearly better.)
 //
 // The flip set S is {non-inherited children} + {inherited children whose comb diagonal
 // differs}. The comb on a 2-colourable level is a single cycle with no flip (sec. 6.3), so
@@ -50,10 +53,15 @@ constexpr double hier_width_tolerance = 0.01;
 // each simulated candidate costs a whole comb, strip and FIFO run.
 constexpr uint32_t hier_frozen_width_faces = 1u << 16;
 
-// The offer order of strategy_bands.cpp for a diagonal whose ends lie on levels pu and pv,
-// restricted to what a red diagonal of a 2-colourable field can be (both ends of one parity,
-// so the colour phase is the same for all), with `inherited` as the last tie-break.
-uint32_t comb_key(uint32_t pu, uint32_t pv, uint32_t w, bool inherited)
+// The offer order of strategy_bands.cpp (class, then distance from the diagonal's own spine)
+// for a diagonal whose ends lie on levels pu and pv. Only red diagonals are read (sec. 6.3),
+// and on a 2-colourable field their ends share a parity, so the colour phase that
+// strategy_bands.cpp puts first is the same for all of them and is left out.
+//
+// Measured and dropped: offering inherited diagonals first within each (class, distance) tie
+// kept 1-6% more of them, but broke spine rings elsewhere: on keenan_oloid4096_quad the pass
+// span p75 at level 1 went from 49 to 1977 triangles, and p95 at level 5 from 1611 to 873807.
+uint32_t comb_key(uint32_t pu, uint32_t pv, uint32_t w)
 {
     enum : uint32_t { spine, tooth, side, bridge, irregular };
     const uint32_t lo = std::min(pu, pv), spread = std::max(pu, pv) - lo;
@@ -62,26 +70,23 @@ uint32_t comb_key(uint32_t pu, uint32_t pv, uint32_t w, bool inherited)
         cls = lo % w == 0 ? spine : side;
     else if (spread == 2)
         cls = (lo + 1) % w == 0 ? bridge : tooth;
-    // Distance from the diagonal's own colour's spine: teeth grow outward from it.
+    // Teeth grow outward from their spine one level at a time.
     const uint32_t m = lo % (2 * w), own = (lo & 1u) ? (m + w) % (2 * w) : m;
     const uint32_t from_spine = std::min(own, 2 * w - own);
-    return ((cls * (w + 1) + from_spine) << 1) | (inherited ? 0u : 1u);
+    return cls * (w + 1) + from_spine;
 }
 
 // The comb of width w on the fine level, red tree first (sec. 6.3): zero flips.
-std::vector<uint8_t> nested_comb(const QuadMesh& fine, std::span<const uint8_t> coarse_bits,
-                                 std::span<const uint32_t> phi, uint32_t w, std::vector<uint32_t>& keys)
+std::vector<uint8_t> nested_comb(const QuadMesh& fine, std::span<const uint32_t> phi, uint32_t w,
+                                 std::vector<uint32_t>& keys)
 {
     const uint32_t nf = fine.num_faces();
     keys.resize(2 * size_t(nf));
     const uint32_t* corners = fine.corners.data();
-    for (uint32_t c = 0; c < nf; ++c)
+    for (uint32_t d = 0; d < 2 * nf; ++d)
     {
-        const uint32_t* q = corners + 4 * c;
-        const uint8_t d = coarse_bits[c >> 2];
-        const bool on_coarse_diagonal = is_inherited_child(c, coarse_bits);
-        for (uint32_t b = 0; b < 2; ++b)
-            keys[2 * c + b] = comb_key(phi[q[b]], phi[q[b + 2]], w, on_coarse_diagonal && b == d);
+        const uint32_t* q = corners + 4 * (d >> 1) + (d & 1u);
+        keys[d] = comb_key(phi[q[0]], phi[q[2]], w);
     }
     return two_colorable_split(fine, keys);
 }
@@ -177,7 +182,7 @@ LevelSplit hier_fine_split(const QuadMesh& fine, std::span<const uint8_t> coarse
     for (uint32_t w : widths)
     {
         w = std::max(3u, w | 1u);
-        std::vector<uint8_t> bits = nested_comb(fine, coarse_bits, phi, w, keys);
+        std::vector<uint8_t> bits = nested_comb(fine, phi, w, keys);
         if (bits.empty() || !extract_strip(fine, bits, strip)) continue; // not 2-colourable: not a CC level
         const uint64_t misses = fifo_cache_misses(strip.triangles, fine.num_vertices, cache_size);
         best_misses = std::min(best_misses, misses);
