@@ -1,6 +1,7 @@
 // The diagonal graph of a quad mesh (paper, sec. 6): components of the chosen diagonals D,
 // spanning forests with at most one diagonal per face (figure 10), the set S they leave out,
 // and the 2-colourable construction of sec. 6.3 that needs no flip at all.
+#include "diagonal_graph.h"
 #include "hamstrip/strategies.h"
 #include "union_find.h"
 
@@ -26,44 +27,27 @@ std::vector<uint8_t> used_vertices(const QuadMesh& mesh)
     return used;
 }
 
-// Diagonal indices 0..n-1 in increasing key order, stable (ties keep index order): two LSD
-// passes of 16 bits, linear in n.
-std::vector<uint32_t> sorted_by_key(std::span<const uint32_t> keys)
-{
-    const size_t n = keys.size();
-    std::vector<uint32_t> a(n), b(n);
-    for (uint32_t i = 0; i < n; ++i)
-        a[i] = i;
-    std::vector<uint32_t> count(65537);
-    for (uint32_t shift : {0u, 16u})
-    {
-        std::fill(count.begin(), count.end(), 0u);
-        for (uint32_t i : a)
-            ++count[((keys[i] >> shift) & 0xffffu) + 1];
-        for (size_t k = 1; k < count.size(); ++k)
-            count[k] += count[k - 1];
-        for (uint32_t i : a)
-            b[count[(keys[i] >> shift) & 0xffffu]++] = i;
-        a.swap(b);
-    }
-    return a;
-}
-
 // Kruskal with the one-diagonal-per-face rule (figure 10), over diagonals in `order`
-// (diagonals of faces already holding one are skipped).
-void greedy_forest(const QuadMesh& mesh, std::span<const uint32_t> order, DiagonalForest& out,
-                   detail::UnionFind& trees)
+// (diagonals of faces already holding one are skipped). Returns the number of joins.
+uint32_t greedy_forest(const QuadMesh& mesh, std::span<const uint32_t> order, DiagonalForest& out,
+                       detail::UnionFind& trees)
 {
+    const uint32_t* corners = mesh.corners.data();
+    uint8_t* in_forest = out.in_forest.data();
+    uint8_t* bits = out.bits.data();
+    uint32_t joins = 0;
     for (uint32_t d : order)
     {
-        const uint32_t f = d >> 1;
-        if (out.in_forest[f]) continue;
-        if (trees.join(diagonal_end(mesh, d, 0), diagonal_end(mesh, d, 1)))
+        const uint32_t f = d >> 1, b = d & 1u;
+        if (in_forest[f]) continue;
+        if (trees.join(corners[4 * f + b], corners[4 * f + b + 2]))
         {
-            out.in_forest[f] = 1;
-            out.bits[f] = uint8_t(d & 1u);
+            in_forest[f] = 1;
+            bits[f] = uint8_t(b);
+            ++joins;
         }
     }
+    return joins;
 }
 
 } // namespace
@@ -94,12 +78,35 @@ uint32_t min_flip_set_size(const QuadMesh& mesh)
     return c + mesh.num_faces() - used_vertex_count(mesh);
 }
 
-namespace
+void detail::sorted_by_key(std::span<const uint32_t> keys, ForestScratch& scratch, std::vector<uint32_t>& out)
 {
+    // Stable LSD radix sort, 16 bits a pass; one pass when every key fits in 16 bits.
+    const size_t n = keys.size();
+    uint32_t max_key = 0;
+    for (uint32_t k : keys)
+        max_key = std::max(max_key, k);
+    out.resize(n);
+    for (uint32_t i = 0; i < n; ++i)
+        out[i] = i;
+    scratch.tmp.resize(n);
+    for (uint32_t shift = 0; shift < 32 && (shift == 0 || (max_key >> shift) != 0); shift += 16)
+    {
+        const uint32_t buckets = std::min(max_key >> shift, 0xffffu) + 2;
+        scratch.count.assign(buckets, 0u);
+        uint32_t* count = scratch.count.data();
+        for (uint32_t i : out)
+            ++count[((keys[i] >> shift) & 0xffffu) + 1];
+        for (uint32_t k = 1; k < buckets; ++k)
+            count[k] += count[k - 1];
+        uint32_t* to = scratch.tmp.data();
+        for (uint32_t i : out)
+            to[count[(keys[i] >> shift) & 0xffffu]++] = i;
+        out.swap(scratch.tmp);
+    }
+}
 
-// spanning_forest for a known C (`want`), so that callers that already coloured the mesh do
-// not colour it again.
-DiagonalForest keyed_forest(const QuadMesh& mesh, std::span<const uint32_t> keys, uint32_t want)
+DiagonalForest detail::keyed_forest(const QuadMesh& mesh, std::span<const uint32_t> keys, uint32_t want,
+                                    uint32_t unused, ForestScratch& scratch)
 {
     const uint32_t nf = mesh.num_faces(), nd = 2 * nf;
     assert(keys.empty() || keys.size() == nd);
@@ -107,7 +114,7 @@ DiagonalForest keyed_forest(const QuadMesh& mesh, std::span<const uint32_t> keys
     out.bits.assign(nf, 0);
     out.in_forest.assign(nf, 0);
 
-    std::vector<uint32_t> order;
+    std::vector<uint32_t>& order = scratch.order;
     if (keys.empty())
     {
         order.resize(nd);
@@ -115,13 +122,12 @@ DiagonalForest keyed_forest(const QuadMesh& mesh, std::span<const uint32_t> keys
             order[d] = d;
     }
     else
-        order = sorted_by_key(keys);
+        sorted_by_key(keys, scratch, order);
 
-    const uint32_t unused = mesh.num_vertices - used_vertex_count(mesh);
-    detail::UnionFind trees(mesh.num_vertices);
-    greedy_forest(mesh, order, out, trees);
+    detail::UnionFind sets(mesh.num_vertices);
+    uint32_t trees = mesh.num_vertices - unused - greedy_forest(mesh, order, out, sets);
 
-    if (trees.sets() - unused > want)
+    if (trees > want)
     {
         // Greedy is not guaranteed to reach C trees: taking one diagonal of a face forbids the
         // other, which a later join may have needed (this is matroid intersection, not plain
@@ -130,7 +136,8 @@ DiagonalForest keyed_forest(const QuadMesh& mesh, std::span<const uint32_t> keys
         // key order, has C trees. Only the faces JoinCycles flipped differ from the greedy bits.
         std::vector<uint8_t> bits = out.bits;
         for (uint32_t f = 0; f < nf; ++f)
-            if (!out.in_forest[f]) bits[f] = keys.empty() ? 1 : uint8_t(keys[2 * f + 1] >= keys[2 * f] ? 1 : 0);
+            if (!out.in_forest[f])
+                bits[f] = keys.empty() ? 1 : uint8_t(keys[2 * f + 1] >= keys[2 * f] ? 1 : 0);
         hamiltonian_split(mesh, bits);
         std::vector<uint32_t> in_d;
         in_d.reserve(nf);
@@ -138,10 +145,9 @@ DiagonalForest keyed_forest(const QuadMesh& mesh, std::span<const uint32_t> keys
             if ((d & 1u) == bits[d >> 1]) in_d.push_back(d);
         std::fill(out.in_forest.begin(), out.in_forest.end(), uint8_t(0));
         detail::UnionFind fresh(mesh.num_vertices);
-        greedy_forest(mesh, in_d, out, fresh);
-        trees = std::move(fresh);
+        trees = mesh.num_vertices - unused - greedy_forest(mesh, in_d, out, fresh);
     }
-    out.trees = trees.sets() - unused;
+    out.trees = trees;
 
     for (uint32_t f = 0; f < nf; ++f)
         if (!out.in_forest[f])
@@ -152,11 +158,35 @@ DiagonalForest keyed_forest(const QuadMesh& mesh, std::span<const uint32_t> keys
     return out;
 }
 
-} // namespace
+bool detail::red_tree_split(const QuadMesh& mesh, std::span<const uint8_t> red_bit,
+                            std::span<const uint32_t> red_key, uint32_t red_vertices, ForestScratch& scratch,
+                            std::vector<uint8_t>& bits)
+{
+    const uint32_t nf = mesh.num_faces();
+    assert(red_bit.size() == nf && red_key.size() == nf);
+    sorted_by_key(red_key, scratch, scratch.order);
+    detail::UnionFind red(mesh.num_vertices);
+    const uint32_t* corners = mesh.corners.data();
+    bits.resize(nf);
+    uint8_t* out = bits.data();
+    // Every face starts on its black diagonal; faces whose red diagonal joins two red trees
+    // take it instead. Each face has exactly one red diagonal, so no face is offered twice.
+    for (uint32_t f = 0; f < nf; ++f)
+        out[f] = uint8_t(red_bit[f] ^ 1u);
+    uint32_t joins = 0;
+    for (uint32_t f : scratch.order)
+    {
+        const uint32_t b = red_bit[f];
+        if (red.join(corners[4 * f + b], corners[4 * f + b + 2])) out[f] = uint8_t(b), ++joins;
+    }
+    return joins + 1 == red_vertices;
+}
 
 DiagonalForest spanning_forest(const QuadMesh& mesh, std::span<const uint32_t> keys)
 {
-    return keyed_forest(mesh, keys, two_coloring(mesh).empty() ? 1u : 2u);
+    detail::ForestScratch scratch;
+    return detail::keyed_forest(mesh, keys, two_coloring(mesh).empty() ? 1u : 2u,
+                                mesh.num_vertices - used_vertex_count(mesh), scratch);
 }
 
 std::vector<uint8_t> two_colorable_split(const QuadMesh& mesh, std::span<const uint32_t> keys)
@@ -170,6 +200,24 @@ std::vector<uint8_t> two_colorable_split(const QuadMesh& mesh, std::span<const u
     // black tree always completes and the forest has exactly two trees. Faces of S then take
     // their black diagonal: cutting along the red tree leaves one boundary cycle that every
     // triangle touches, so the split is one cycle with no flip.
+    std::vector<uint8_t> red_bit(nf);
+    std::vector<uint32_t> red_key(nf);
+    for (uint32_t f = 0; f < nf; ++f)
+    {
+        const uint32_t b = colour[mesh.corners[4 * f]]; // corner 0 black: the red diagonal is b = 1
+        red_bit[f] = uint8_t(b);
+        red_key[f] = keys.empty() ? 2 * f + b : keys[2 * f + b];
+    }
+    const std::vector<uint8_t> used = used_vertices(mesh);
+    uint32_t red_vertices = 0;
+    for (uint32_t v = 0; v < mesh.num_vertices; ++v)
+        red_vertices += used[v] & (colour[v] ^ 1u);
+    detail::ForestScratch scratch;
+    std::vector<uint8_t> bits;
+    if (detail::red_tree_split(mesh, red_bit, red_key, red_vertices, scratch, bits)) return bits;
+
+    // Not reached on a closed connected mesh; the general forest (both phases, with its repair)
+    // stays correct regardless.
     std::vector<uint32_t> phased(2 * size_t(nf));
     for (uint32_t d = 0; d < 2 * nf; ++d)
     {
@@ -177,8 +225,9 @@ std::vector<uint8_t> two_colorable_split(const QuadMesh& mesh, std::span<const u
         const uint32_t base = keys.empty() ? d : keys[d];
         phased[d] = (black << 31) | (base & 0x7fffffffu);
     }
-    DiagonalForest forest = keyed_forest(mesh, phased, 2);
-    // spanning_forest gives a left-out face its larger-keyed diagonal, which is the black one.
+    DiagonalForest forest =
+        detail::keyed_forest(mesh, phased, 2, mesh.num_vertices - used_vertex_count(mesh), scratch);
+    // keyed_forest gives a left-out face its larger-keyed diagonal, which is the black one.
     return std::move(forest.bits);
 }
 

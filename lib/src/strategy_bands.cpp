@@ -16,8 +16,7 @@
 // The keyed spanning forest (figure 10) takes them in that order. On a 2-colourable mesh the
 // red tree is built first and the split has zero flips (sec. 6.3); otherwise the forest is one
 // tree and JoinCycles runs over the faces it leaves out, S, in level order.
-#include "hamstrip/strategies.h"
-#include "vertex_star.h"
+#include "strategy_bands.h"
 
 #include <algorithm>
 
@@ -37,65 +36,239 @@ enum Class : uint32_t
     bridge = 3,   // radial, crossing a spine of the other colour
     irregular = 4 // ends one level apart: only where the levels are not a 2-colouring
 };
+constexpr uint32_t classes = 5;
 
-uint32_t farthest(const std::vector<uint32_t>& level)
+// Vertex adjacency (CSR) from the edge list: every neighbour once per edge, half the entries of
+// a corner star and one indirection less per neighbour. The breadth-first searches are memory
+// bound on large meshes, so this is what makes them fast (measured on the 1000 x 1000 torus:
+// 25 ms against 90 ms per search over the corner star).
+struct Adjacency
 {
-    uint32_t best = 0;
-    for (uint32_t v = 0; v < level.size(); ++v)
-        if (level[v] != invalid_index && (level[best] == invalid_index || level[v] > level[best])) best = v;
-    return best;
-}
+    std::vector<uint32_t> start, nbr;
 
-// Levels from a far vertex: a double sweep, so that level sets are long. (A long shortest path
-// as the source, giving tube-shaped levels, measured worse: 0.673 against 0.660 at k = 16.)
-std::vector<uint32_t> band_field(const QuadMesh& mesh)
+    explicit Adjacency(const QuadMesh& mesh)
+    {
+        const uint32_t nv = mesh.num_vertices, ne = mesh.num_edges();
+        const uint32_t* corners = mesh.corners.data();
+        const uint32_t* eh = mesh.edge_halfedge.data();
+        start.assign(size_t(nv) + 2, 0);
+        nbr.resize(2 * size_t(ne));
+        uint32_t* count = start.data() + 2;
+        for (uint32_t e = 0; e < ne; ++e)
+        {
+            const uint32_t h = eh[e];
+            ++count[corners[h]];
+            ++count[mesh.to(h)];
+        }
+        for (uint32_t v = 0; v < nv; ++v)
+            start[v + 2] += start[v + 1];
+        uint32_t* fill = start.data() + 1; // fill[v] runs from start[v] to start[v + 1]
+        uint32_t* out = nbr.data();
+        for (uint32_t e = 0; e < ne; ++e)
+        {
+            const uint32_t h = eh[e], u = corners[h], w = mesh.to(h);
+            out[fill[u]++] = w;
+            out[fill[w]++] = u;
+        }
+        start.pop_back();
+    }
+};
+
+// Breadth-first levels from `source` into `level` (all invalid_index on entry); returns whether
+// an edge joins two equal levels.
+bool bfs(const Adjacency& adj, uint32_t source, std::vector<uint32_t>& level, std::vector<uint32_t>& queue)
 {
-    const detail::VertexStar star(mesh);
-    const uint32_t start = mesh.corners[0];
-    const uint32_t a = farthest(detail::bfs_levels(mesh, star, std::span<const uint32_t>(&start, 1)));
-    return detail::bfs_levels(mesh, star, std::span<const uint32_t>(&a, 1));
+    const uint32_t* start = adj.start.data();
+    const uint32_t* nbr = adj.nbr.data();
+    uint32_t* lv = level.data();
+    uint32_t* q = queue.data();
+    size_t tail = 0;
+    lv[source] = 0;
+    q[tail++] = source;
+    bool equal = false;
+    for (size_t qi = 0; qi < tail; ++qi)
+    {
+        const uint32_t v = q[qi], l = lv[v];
+        for (uint32_t i = start[v], e = start[v + 1]; i < e; ++i)
+        {
+            const uint32_t w = nbr[i];
+            // All of level l is labelled before any vertex of level l is dequeued, so an edge
+            // inside a level is always seen here.
+            equal |= lv[w] == l;
+            if (lv[w] == invalid_index) lv[w] = l + 1, q[tail++] = w;
+        }
+    }
+    return equal;
 }
 
 } // namespace
 
-DiagonalChoice band_diagonals(const QuadMesh& mesh, const BandOptions& options)
+namespace detail
+{
+
+// Levels from a far vertex: a double sweep, so that level sets are long. (A long shortest path
+// as the source, giving tube-shaped levels, measured worse: 0.673 against 0.660 at k = 16.)
+BandField band_field(const QuadMesh& mesh, uint32_t source)
+{
+    const uint32_t nv = mesh.num_vertices;
+    const Adjacency adj(mesh);
+    BandField field;
+    field.phi.assign(nv, invalid_index);
+    std::vector<uint32_t> queue(nv);
+    // A source outside the mesh, or one no face references, would leave phi undefined.
+    uint32_t far = source < nv && adj.start[source] != adj.start[source + 1] ? source : invalid_index;
+    if (far == invalid_index)
+    {
+        // The first sweep starts at corner 0; the second at the lowest-numbered vertex of its
+        // last level.
+        bfs(adj, mesh.corners[0], field.phi, queue);
+        far = mesh.corners[0];
+        for (uint32_t v = 0; v < nv; ++v)
+            if (field.phi[v] != invalid_index && field.phi[v] > field.phi[far]) far = v;
+        std::fill(field.phi.begin(), field.phi.end(), invalid_index);
+    }
+    field.two_colourable = !bfs(adj, far, field.phi, queue);
+    uint32_t first_used = invalid_index;
+    for (uint32_t v = 0; v < nv; ++v)
+        if (field.phi[v] != invalid_index)
+        {
+            if (first_used == invalid_index) first_used = v, field.red_parity = field.phi[v] & 1u;
+            ++field.used_vertices;
+            field.red_vertices += ((field.phi[v] ^ field.red_parity) & 1u) ^ 1u;
+        }
+    return field;
+}
+
+DiagonalChoice band_choice(const QuadMesh& mesh, const BandField& field, uint32_t width, BandScratch& scratch)
 {
     const uint32_t nf = mesh.num_faces();
-    const uint32_t w = std::max(3u, options.width | 1u);
-    const std::vector<uint32_t> phi = band_field(mesh);
+    const uint32_t w = std::max(3u, width | 1u);
+    const uint32_t* phi = field.phi.data();
+    const uint32_t* corners = mesh.corners.data();
 
-    std::vector<uint32_t> keys(2 * size_t(nf));
-    for (uint32_t d = 0; d < 2 * nf; ++d)
+    // The offer order, as a small key: (phase, class, distance from the own spine), so that one
+    // counting pass sorts it. Within a class, diagonals nearer their own colour's spine come
+    // first, so teeth grow outward from the spine one level at a time and a vertex that two
+    // teeth could reach joins the one nearer the spine (measured: 0.709 -> 0.626 at k = 16 for
+    // W = 13).
+    auto key = [&](uint32_t pu, uint32_t pv)
     {
-        const uint32_t f = d >> 1, b = d & 1u;
-        const uint32_t pu = phi[mesh.corners[4 * f + b]], pv = phi[mesh.corners[4 * f + b + 2]];
         const uint32_t lo = std::min(pu, pv), spread = std::max(pu, pv) - lo;
         uint32_t cls = irregular, phase = 2;
         if (spread == 0)
             cls = lo % w == 0 ? spine : side, phase = lo & 1u;
         else if (spread == 2)
             cls = (lo + 1) % w == 0 ? bridge : tooth, phase = lo & 1u;
-        // Within a class, diagonals nearer their own colour's spine come first, so teeth grow
-        // outward from the spine one level at a time and a vertex that two teeth could reach
-        // joins the one nearer the spine (measured: 0.709 -> 0.626 at k = 16 for W = 13).
         const uint32_t m = lo % (2 * w), own = (lo & 1u) ? (m + w) % (2 * w) : m;
-        const uint32_t from_spine = std::min(own, 2 * w - own);
-        keys[d] = ((phase * 5 + cls) << 24) | from_spine;
-    }
+        const uint32_t from_spine = std::min(own, 2 * w - own); // <= w
+        return (phase * classes + cls) * (w + 1) + from_spine;
+    };
 
     DiagonalChoice out;
     out.candidates_are_all_faces = false;
-    out.bits = two_colorable_split(mesh, keys);
-    if (!out.bits.empty()) return out; // zero flips: S need not be searched at all
+    if (field.two_colourable)
+    {
+        // Sec. 6.3: only the red diagonals need ordering (all red ones share one phase), and
+        // the split needs no flip, so S is not searched at all.
+        scratch.red_bit.resize(nf);
+        scratch.keys.resize(nf);
+        for (uint32_t f = 0; f < nf; ++f)
+        {
+            const uint32_t* c = corners + 4 * f;
+            const uint32_t b = ((phi[c[0]] ^ field.red_parity) & 1u); // corner 0 black: red is b = 1
+            scratch.red_bit[f] = uint8_t(b);
+            scratch.keys[f] = key(phi[c[b]], phi[c[b + 2]]);
+        }
+        if (red_tree_split(mesh, scratch.red_bit, scratch.keys, field.red_vertices, scratch.forest, out.bits))
+            return out;
+        // Not reached on a closed connected mesh; the general path below stays correct.
+    }
 
-    DiagonalForest forest = spanning_forest(mesh, keys);
+    scratch.keys.resize(2 * size_t(nf));
+    for (uint32_t d = 0; d < 2 * nf; ++d)
+    {
+        const uint32_t f = d >> 1, b = d & 1u;
+        scratch.keys[d] = key(phi[corners[4 * f + b]], phi[corners[4 * f + b + 2]]);
+    }
+    DiagonalForest forest = keyed_forest(mesh, scratch.keys, field.two_colourable ? 2u : 1u,
+                                         mesh.num_vertices - field.used_vertices, scratch.forest);
     out.bits = std::move(forest.bits);
     // JoinCycles in level order joins neighbouring cycles first, so each join is local.
     out.flip_candidates = std::move(forest.left_out);
-    auto face_level = [&](uint32_t f) { return phi[mesh.corners[4 * f]]; };
+    auto face_level = [&](uint32_t f) { return phi[corners[4 * f]]; };
     std::stable_sort(out.flip_candidates.begin(), out.flip_candidates.end(),
                      [&](uint32_t a, uint32_t b) { return face_level(a) < face_level(b); });
     return out;
+}
+
+uint64_t strip_fifo_misses(const QuadMesh& mesh, std::span<const uint8_t> bits, uint32_t cache_size,
+                           std::vector<uint32_t>& stamp)
+{
+    const uint32_t nf = mesh.num_faces(), nt = 2 * nf;
+    if (6 * uint64_t(nf) >= invalid_index)
+    {
+        // Miss counts could overflow 32-bit stamps: score through the strip itself.
+        Strip strip;
+        if (!extract_strip(mesh, bits, strip)) return ~uint64_t(0);
+        return fifo_cache_misses(strip.triangles, mesh.num_vertices, cache_size);
+    }
+    stamp.assign(mesh.num_vertices, 0); // 0 = never loaded; else the (1-based) miss that loaded it
+    uint32_t* at = stamp.data();
+    const uint32_t* corners = mesh.corners.data();
+    const uint32_t* twin = mesh.twin.data();
+    const uint8_t* bit = bits.data();
+    uint32_t misses = 0;
+    auto load = [&](uint32_t v)
+    {
+        if (at[v] == 0 || misses - at[v] >= cache_size) at[v] = ++misses;
+    };
+    // The walk of extract_strip (strip.cpp): start at face 0's slot-0 edge, enter each triangle
+    // across one original edge and leave across the other; its vertices in quad winding.
+    const uint32_t h_start = bit[0] & 1u;
+    uint32_t h = h_start;
+    for (uint32_t t = 0; t < nt; ++t)
+    {
+        const uint32_t f = h >> 2, bf = bit[f] & 1u, l = (h - bf) & 3u;
+        const uint32_t base = bf + 2 * (l >> 1);
+        const uint32_t* c = corners + 4 * f;
+        load(c[base & 3u]);
+        load(c[(base + 1) & 3u]);
+        load(c[(base + 2) & 3u]);
+        h = twin[4 * f + (((l ^ 1u) + bf) & 3u)];
+        if (h == h_start && t + 1 < nt) return ~uint64_t(0); // closed early: several cycles
+    }
+    return h == h_start ? misses : ~uint64_t(0);
+}
+
+uint64_t BestLayout::offer(const QuadMesh& mesh, DiagonalChoice choice, const char* name, uint32_t cache_size,
+                           std::vector<uint32_t>& stamp)
+{
+    const bool unsplit = !choice.candidates_are_all_faces && choice.flip_candidates.empty();
+    StrategyResult r;
+    if (!unsplit) r = finish_split(mesh, std::move(choice), name);
+    const uint64_t misses = strip_fifo_misses(mesh, unsplit ? choice.bits : r.bits, cache_size, stamp);
+    if (!have_ || misses < misses_)
+    {
+        have_ = true, split_ = !unsplit, misses_ = misses, name_ = name;
+        if (unsplit)
+            choice_ = std::move(choice);
+        else
+            result_ = std::move(r);
+    }
+    return misses;
+}
+
+StrategyResult BestLayout::finish(const QuadMesh& mesh)
+{
+    return split_ ? std::move(result_) : finish_split(mesh, std::move(choice_), name_);
+}
+
+} // namespace detail
+
+DiagonalChoice band_diagonals(const QuadMesh& mesh, const BandOptions& options)
+{
+    detail::BandScratch scratch;
+    return detail::band_choice(mesh, detail::band_field(mesh, options.source), options.width, scratch);
 }
 
 } // namespace hamstrip

@@ -5,6 +5,7 @@
 // and down a tooth, so the useful width grows with K; which width is best on a given mesh
 // depends on how far its level sets stay regular, hence the measurement rather than a formula.
 #include "hamstrip/strategies.h"
+#include "strategy_bands.h"
 
 namespace hamstrip
 {
@@ -20,17 +21,14 @@ std::vector<uint32_t> band_widths_for_cache(uint32_t cache_size)
 
 StrategyResult cache_strategy(const QuadMesh& mesh, uint32_t cache_size)
 {
-    StrategyResult best;
-    uint64_t best_misses = ~uint64_t(0);
-    Strip strip;
+    // One level field for every width; each layout scored by walking its strip through the
+    // FIFO without writing it.
+    const detail::BandField field = detail::band_field(mesh);
+    detail::BandScratch scratch;
+    detail::BestLayout best;
     for (uint32_t w : band_widths_for_cache(cache_size))
-    {
-        StrategyResult r = finish_split(mesh, band_diagonals(mesh, {w}), "cache");
-        if (!extract_strip(mesh, r.bits, strip)) continue; // cannot happen: finish_split joins all
-        const uint64_t misses = fifo_cache_misses(strip.triangles, mesh.num_vertices, cache_size);
-        if (misses < best_misses) best_misses = misses, best = std::move(r);
-    }
-    return best;
+        best.offer(mesh, detail::band_choice(mesh, field, w, scratch), "cache", cache_size, scratch.stamp);
+    return best.finish(mesh);
 }
 
 } // namespace hamstrip

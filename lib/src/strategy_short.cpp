@@ -6,24 +6,24 @@
 // teeth and fewer turns, but a small cache forgets a long column. So: the widest band layout
 // whose ACMR at 16 stays within short_acmr16_limit.
 #include "hamstrip/strategies.h"
+#include "strategy_bands.h"
 
 namespace hamstrip
 {
 
 StrategyResult short_strategy(const QuadMesh& mesh)
 {
-    StrategyResult fallback;
-    double fallback_acmr = 1e9;
-    Strip strip;
+    const detail::BandField field = detail::band_field(mesh);
+    detail::BandScratch scratch;
+    const uint64_t limit = uint64_t(short_acmr16_limit * 2.0 * mesh.num_faces()); // misses at ACMR16 <= limit
+    detail::BestLayout lowest;
+    // Widest first: the first layout within the limit is the shortest strip that keeps it, and
+    // it is also the fewest misses so far (every earlier one was above the limit).
     for (uint32_t w : {21u, 17u, 15u, 13u})
-    {
-        StrategyResult r = finish_split(mesh, band_diagonals(mesh, {w}), "short");
-        if (!extract_strip(mesh, r.bits, strip)) continue; // cannot happen: finish_split joins all
-        const double acmr = fifo_acmr(strip.triangles, mesh.num_vertices, 16);
-        if (acmr <= short_acmr16_limit) return r;
-        if (acmr < fallback_acmr) fallback_acmr = acmr, fallback = std::move(r);
-    }
-    return fallback;
+        if (lowest.offer(mesh, detail::band_choice(mesh, field, w, scratch), "short", 16, scratch.stamp) <=
+            limit)
+            break;
+    return lowest.finish(mesh);
 }
 
 } // namespace hamstrip

@@ -102,6 +102,10 @@ struct DiagonalChoice
 struct BandOptions
 {
     uint32_t width = 11; // W: band half-width in BFS levels, odd (an even W is made odd)
+    // Source vertex of the BFS level field; invalid_index: the lowest-numbered vertex of the
+    // last level of a search from corner 0 (a double sweep). A caller drawing nested fields on
+    // subdivision levels passes the same vertex on every level.
+    uint32_t source = invalid_index;
 };
 
 // Paper sec. 7.1, strategy 1, restricted to diagonals keeping D a forest: in traversal order,
