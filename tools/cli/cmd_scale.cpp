@@ -1,0 +1,274 @@
+// `hamstrip scale`: time per triangle and peak memory per face of the core pipeline from 10k to
+// 16M faces (generated tori and a real model subdivided), written as docs/scale.md and .json.
+//
+// Each size runs in a child process of its own (fork), so the peak RSS it reports belongs to
+// that size alone: the child builds the face list, notes its resident memory, runs
+// connectivity + split + strip, and reports the peak (getrusage) over that baseline.
+#include "cli_common.h"
+#include "commands.h"
+
+#include <hamstrip/strategies.h>
+#include <hamstrip/subdiv.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace hamstrip::cli
+{
+namespace
+{
+
+struct ScaleOptions
+{
+    std::string out = "docs/scale.md";
+    std::string models = "../shared/models/closed_quad";
+    uint64_t max_faces = 16'800'000;
+    unsigned reps = 3;
+};
+
+// One row: a mesh and the measured figures (medians over repetitions).
+struct Row
+{
+    std::string mesh, strategy;
+    uint64_t faces = 0;
+    double connectivity_ms = 0, split_ms = 0, strip_ms = 0;
+    double core_peak_bytes_per_face = 0; // peak RSS over the input face list, per face
+    double input_bytes_per_face = 0;     // the face list itself (16 bytes a quad)
+};
+
+long current_rss_kb()
+{
+    std::ifstream in("/proc/self/statm");
+    long pages_total = 0, resident = 0;
+    in >> pages_total >> resident;
+    return resident * (::sysconf(_SC_PAGESIZE) / 1024);
+}
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v[v.size() / 2];
+}
+
+// Runs in the child: everything after the face list is built.
+Row measure(const std::string& name, const PolyMesh& mesh, const std::string& strategy, unsigned reps)
+{
+    Row r;
+    r.mesh = name;
+    r.strategy = strategy;
+    r.faces = mesh.num_faces();
+    r.input_bytes_per_face = double(mesh.indices.size() * sizeof(uint32_t)) / double(r.faces);
+    std::vector<double> conn, split, strip;
+    const long base_kb = current_rss_kb();
+    for (unsigned rep = 0; rep < reps; ++rep)
+    {
+        std::vector<uint32_t> quads = mesh.indices; // the core takes its own copy by move
+        Timer t;
+        QuadMesh q;
+        const Diagnostic d = build_quad_mesh(mesh.num_vertices(), std::move(quads), q);
+        if (!d.ok()) throw Error(exit_internal, name + ": " + d.message());
+        conn.push_back(t.lap());
+        StrategyOptions so;
+        so.name = strategy;
+        const StrategyResult s = run_strategy(q, so);
+        split.push_back(t.lap());
+        Strip out;
+        if (!extract_strip(q, s.bits, out)) throw Error(exit_internal, name + ": no single strip");
+        strip.push_back(t.lap());
+    }
+    rusage u{};
+    ::getrusage(RUSAGE_SELF, &u);
+    r.connectivity_ms = median(conn);
+    r.split_ms = median(split);
+    r.strip_ms = median(strip);
+    r.core_peak_bytes_per_face = double(u.ru_maxrss - base_kb) * 1024.0 / double(r.faces);
+    return r;
+}
+
+// Builds a mesh from its spec in the child: torus:N:M or subdivide:FILE:L.
+PolyMesh build_mesh(const std::string& spec, const std::string& models)
+{
+    if (spec.rfind("torus:", 0) == 0)
+    {
+        unsigned n = 0, m = 0;
+        std::sscanf(spec.c_str(), "torus:%u:%u", &n, &m);
+        return make_torus(n, m);
+    }
+    const size_t a = spec.find(':'), b = spec.rfind(':');
+    const std::string file = models + "/" + spec.substr(a + 1, b - a - 1);
+    subdiv::RefineOptions o;
+    o.levels = uint32_t(std::stoul(spec.substr(b + 1)));
+    subdiv::Hierarchy h;
+    const std::string error = subdiv::refine_uniform(load_mesh(file), o, h);
+    if (!error.empty()) throw Error(exit_input, file + ": " + error);
+    PolyMesh m;
+    m.positions = std::move(h.levels.back().positions);
+    m.indices = std::move(h.levels.back().indices);
+    m.face_sizes.assign(m.indices.size() / 4, 4);
+    return m;
+}
+
+// Forks a child per (mesh, strategy); the child prints one JSON row on a pipe.
+bool run_child(const std::string& spec, const std::string& strategy, const ScaleOptions& o, Row& row)
+{
+    int fd[2];
+    if (::pipe(fd) != 0) return false;
+    const pid_t pid = ::fork();
+    if (pid == 0)
+    {
+        ::close(fd[0]);
+        int code = 0;
+        try
+        {
+            const PolyMesh mesh = build_mesh(spec, o.models);
+            const Row r = measure(spec, mesh, strategy, o.reps);
+            const nlohmann::json j = {{"faces", r.faces},
+                                      {"connectivity_ms", r.connectivity_ms},
+                                      {"split_ms", r.split_ms},
+                                      {"strip_ms", r.strip_ms},
+                                      {"core_peak_bytes_per_face", r.core_peak_bytes_per_face},
+                                      {"input_bytes_per_face", r.input_bytes_per_face}};
+            const std::string text = j.dump();
+            if (::write(fd[1], text.data(), text.size()) < 0) code = 1;
+        }
+        catch (const std::exception& e)
+        {
+            std::fprintf(stderr, "hamstrip scale: %s: %s\n", spec.c_str(), e.what());
+            code = 1;
+        }
+        ::close(fd[1]);
+        ::_exit(code);
+    }
+    ::close(fd[1]);
+    std::string text;
+    char buf[4096];
+    for (ssize_t n; (n = ::read(fd[0], buf, sizeof buf)) > 0;)
+        text.append(buf, size_t(n));
+    ::close(fd[0]);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || text.empty()) return false;
+    const nlohmann::json j = nlohmann::json::parse(text);
+    row.mesh = spec;
+    row.strategy = strategy;
+    row.faces = j["faces"];
+    row.connectivity_ms = j["connectivity_ms"];
+    row.split_ms = j["split_ms"];
+    row.strip_ms = j["strip_ms"];
+    row.core_peak_bytes_per_face = j["core_peak_bytes_per_face"];
+    row.input_bytes_per_face = j["input_bytes_per_face"];
+    return true;
+}
+
+int run_scale(const ScaleOptions& o)
+{
+    // Tori from 10k to 16M faces, and real models subdivided to about 4M and 16M faces
+    // (bob 5,344 x 4^5 = 5.5M; gargoyle 4,115 x 4^6 = 16.9M).
+    std::vector<std::string> specs = {"torus:100:100",   "torus:316:316",   "torus:1000:1000",
+                                      "torus:2000:2000", "torus:4000:4000", "subdivide:keenan_bob_quad.obj:5",
+                                      "subdivide:quadriflow_gargoyle.obj:6"};
+    std::vector<Row> rows;
+    for (const std::string& strategy : {std::string("random"), std::string("default")})
+        for (const std::string& spec : specs)
+        {
+            // Skip what would pass --max-faces before building it (tori: N*M; the subdivided
+            // models are about 5.5M and 16.9M faces).
+            unsigned n = 0, m = 0;
+            const uint64_t estimate = std::sscanf(spec.c_str(), "torus:%u:%u", &n, &m) == 2 ? uint64_t(n) * m
+                                      : spec.back() == '5'                                  ? 5'500'000u
+                                                                                            : 16'900'000u;
+            if (estimate > o.max_faces) continue;
+            std::fprintf(stderr, "hamstrip scale: %s, %s\n", spec.c_str(), strategy.c_str());
+            Row r;
+            if (!run_child(spec, strategy, o, r))
+            {
+                std::fprintf(stderr, "hamstrip scale: %s skipped (see above)\n", spec.c_str());
+                continue;
+            }
+            rows.push_back(r);
+        }
+
+    char date[64];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+    std::string md = "# Scale: time per triangle and memory per face\n\nGenerated by `hamstrip scale`; do not "
+                     "edit by hand. Release build, one thread, date " +
+                     std::string(date) + ", median of " + std::to_string(o.reps) +
+                     " repetitions. Each row runs in a process of its own; *core peak* is the peak resident "
+                     "memory of connectivity + strategy + split + strip over the resident memory with the "
+                     "face list already built, divided by the number of faces. Times are from face list to "
+                     "strip; ns per triangle = (connectivity + split + strip) / 2F.\n\n"
+                     "| mesh | strategy | faces | connectivity ms | split ms | strip ms | ns / triangle | core "
+                     "peak bytes / face |\n|---|---|---|---|---|---|---|---|\n";
+    nlohmann::json j = nlohmann::json::array();
+    for (const Row& r : rows)
+    {
+        const double total = r.connectivity_ms + r.split_ms + r.strip_ms;
+        const double ns_per_tri = total * 1e6 / double(2 * r.faces);
+        char line[512];
+        std::snprintf(line, sizeof line, "| %s | %s | %llu | %.1f | %.1f | %.1f | %.1f | %.0f |\n", r.mesh.c_str(),
+                      r.strategy.c_str(), (unsigned long long)r.faces, r.connectivity_ms, r.split_ms, r.strip_ms,
+                      ns_per_tri, r.core_peak_bytes_per_face);
+        md += line;
+        j.push_back({{"mesh", r.mesh},
+                     {"strategy", r.strategy},
+                     {"faces", r.faces},
+                     {"connectivity_ms", r.connectivity_ms},
+                     {"split_ms", r.split_ms},
+                     {"strip_ms", r.strip_ms},
+                     {"ns_per_triangle", ns_per_tri},
+                     {"core_peak_bytes_per_face", r.core_peak_bytes_per_face}});
+    }
+    // Linearity: ns per triangle at the largest size over the smallest, per strategy.
+    md += "\n## Linearity (target: within 1.5x from 10k to 16M faces) and memory (target: <= 200 bytes per face)\n\n"
+          "| strategy | ns/tri at smallest | ns/tri at largest torus | ratio | max core peak bytes/face |\n"
+          "|---|---|---|---|---|\n";
+    for (const std::string strategy : {"random", "default"})
+    {
+        double small = 0, large = 0, peak = 0;
+        uint64_t fs = UINT64_MAX, fl = 0;
+        for (const Row& r : rows)
+        {
+            if (r.strategy != strategy) continue;
+            const double ns = (r.connectivity_ms + r.split_ms + r.strip_ms) * 1e6 / double(2 * r.faces);
+            peak = std::max(peak, r.core_peak_bytes_per_face);
+            if (r.mesh.rfind("torus", 0) != 0) continue;
+            if (r.faces < fs) fs = r.faces, small = ns;
+            if (r.faces > fl) fl = r.faces, large = ns;
+        }
+        char line[256];
+        std::snprintf(line, sizeof line, "| %s | %.1f | %.1f | %.2f | %.0f |\n", strategy.c_str(), small, large,
+                      small > 0 ? large / small : 0.0, peak);
+        md += line;
+    }
+    write_output(o.out, md, "");
+    std::string json_path = o.out;
+    if (json_path.size() > 3 && json_path.substr(json_path.size() - 3) == ".md")
+        json_path = json_path.substr(0, json_path.size() - 3);
+    write_output(json_path + ".json", j.dump(2) + "\n", "");
+    std::printf("%s", md.c_str());
+    return exit_ok;
+}
+
+} // namespace
+
+void register_scale(CLI::App& app)
+{
+    auto o = std::make_shared<ScaleOptions>();
+    CLI::App* c = app.add_subcommand("scale", "Measure time per triangle and memory per face from 10k to 16M faces "
+                                              "(writes docs/scale.md)");
+    c->add_option("--out", o->out, "Markdown report (a .json is written beside it)")->capture_default_str();
+    c->add_option("--models", o->models, "folder of the real models to subdivide")->capture_default_str();
+    c->add_option("--max-faces", o->max_faces, "skip meshes larger than this")->capture_default_str();
+    c->add_option("--reps", o->reps, "repetitions per mesh (median reported)")->capture_default_str();
+    commands().push_back({c, [o] { return run_scale(*o); }});
+}
+
+} // namespace hamstrip::cli
