@@ -25,3 +25,20 @@ if [ -n "$missing" ]; then
   # shellcheck disable=SC2086
   apt-get install -y -qq --no-install-recommends $missing >/dev/null
 fi
+
+# The Khronos glTF validator that the test suite runs (tests/gltf_test.cpp): node and npm, then
+# the npm package gltf-validator at the version pinned in tools/gltf_validate/package.json, into
+# tools/gltf_validate/node_modules (ignored by git). Skipped when that version is already there.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  echo "hamstrip setup: installing nodejs npm" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
+fi
+validator_dir="$(cd "$(dirname "$0")/.." && pwd)/tools/gltf_validate"
+want=$(sed -n 's/.*"gltf-validator": *"\([^"]*\)".*/\1/p' "$validator_dir/package.json")
+have=$(sed -n 's/^ *"version": *"\([^"]*\)".*/\1/p' "$validator_dir/node_modules/gltf-validator/package.json" 2>/dev/null | head -n 1)
+if [ "$have" != "$want" ]; then
+  echo "hamstrip setup: installing gltf-validator $want (npm)" >&2
+  npm install --prefix "$validator_dir" --no-package-lock --no-audit --no-fund --loglevel=error >/dev/null
+fi

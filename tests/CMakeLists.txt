@@ -10,4 +10,6 @@ target_compile_definitions(hamstrip_tests PRIVATE
   HAMSTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HAMSTRIP_CLI="$<TARGET_FILE:hamstrip>")
 add_dependencies(hamstrip_tests hamstrip)
+# gltf_test, gl_id_test: the glTF writer/reader, OSMesa drawing and the cage-to-levels driver.
+target_link_libraries(hamstrip_tests PRIVATE hamstrip_render)
 catch_discover_tests(hamstrip_tests)

@@ -8,6 +8,11 @@ add_library(hamstrip_io STATIC ${HAMSTRIP_IO_SOURCES})
 target_include_directories(hamstrip_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hamstrip_io PUBLIC hamstrip::core PRIVATE OpenMeshCore)
 hamstrip_warnings(hamstrip_io)
+# glTF output (io/gltf_*.cpp) through tinygltf, whose header API is all that is used.
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(hamstrip_io PUBLIC nlohmann_json::nlohmann_json PRIVATE TinyGLTF::TinyGLTF)
+# Pictures through headless GL (OSMesa) and the cage-to-levels driver behind them.
+add_subdirectory(render)
 
 file(GLOB HAMSTRIP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
@@ -18,4 +23,5 @@ hamstrip_warnings(hamstrip)
 find_package(meshoptimizer REQUIRED)
 target_link_libraries(hamstrip PRIVATE meshoptimizer::meshoptimizer OpenMeshCore OpenMeshTools)
 target_compile_definitions(hamstrip PRIVATE HAMSTRIP_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_link_libraries(hamstrip PRIVATE hamstrip_render) # `hamstrip render`
 install(TARGETS hamstrip)

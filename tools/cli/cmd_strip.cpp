@@ -2,6 +2,7 @@
 // triangles in strip order and as a .strip file, with a summary or JSON statistics.
 #include "cli_common.h"
 #include "commands.h"
+#include "gltf_export.h"
 #include "strip_report.h"
 
 #include <io/obj_writer.h>
@@ -26,6 +27,7 @@ struct StripOptions
     std::string strategy = "default", traversal = "spiral", components = "one";
     uint32_t cache_size = 16;
     bool subdivide_first = false;
+    GltfCliOptions gltf; // --gltf: the strip as a one-level glTF mesh
 };
 
 // One closed strip for one validated part of the input.
@@ -80,6 +82,14 @@ int run_strip(const StripOptions& o)
     for (const PolyMesh& part : parts)
         results.push_back(strip_part(o, part, t, stage));
 
+    if (!o.gltf.path.empty())
+    {
+        if (results.size() != 1) throw Error(exit_usage, "--gltf writes one strip: not with several components");
+        GltfExport gltf(o.gltf, o.input);
+        const PartResult& r = results[0];
+        gltf.add_level(0, poly, r.strip, strip_json(summarize(r.strip, r.chosen.split, r.chosen.name)), false);
+        gltf.write({{"input", o.input}, {"strategy", r.chosen.name}});
+    }
     // Outputs: the triangles of every part in strip order in one OBJ over the (possibly
     // subdivided) input's vertices, and one .strip per part ("out.k.strip" for several parts).
     std::vector<uint32_t> all_triangles;
@@ -178,6 +188,7 @@ void register_strip(CLI::App& app)
     c->add_flag("--subdivide-first", o->subdivide_first,
                 "refine non-quad input once with Catmull-Clark (OpenSubdiv) and strip level 1");
     c->add_flag("--json", o->json, "print statistics as JSON on stdout");
+    add_gltf_options(c, o->gltf, false);
     commands().push_back({c, [o] { return run_strip(*o); }});
 }
 

@@ -7,6 +7,7 @@
 // step (subdiv.h checks it), so the levels are the ones a single multi-level refine gives.
 #include "cli_common.h"
 #include "commands.h"
+#include "gltf_export.h"
 #include "strip_report.h"
 
 #include <io/obj_writer.h>
@@ -35,6 +36,7 @@ struct SubdivOptions
     uint32_t levels = 3, cache_size = 16;
     uint64_t max_faces = 50'000'000;
     bool json = false, allow_non_manifold = false, refine_only = false, verify = false;
+    GltfCliOptions gltf; // --gltf: the levels of the one --fine strategy as a glTF LOD chain
 };
 
 double peak_rss_mb()
@@ -107,6 +109,8 @@ int run_subdiv(const SubdivOptions& o)
         strategies.push_back(s);
     }
     const bool tagged = strategies.size() > 1; // --fine all: the strategy goes into file names
+    GltfExport gltf(o.gltf, o.input);
+    if (gltf.enabled() && (tagged || o.refine_only)) throw Error(exit_usage, "--gltf needs one --fine strategy and strips");
 
     PolyMesh cage = load_mesh(o.input);
     if (const Diagnostic d = validate_polygon_mesh(cage.num_vertices(), cage.face_sizes, cage.indices); !d.ok())
@@ -218,6 +222,7 @@ int run_subdiv(const SubdivOptions& o)
             }
             nlohmann::json j = level_json(level, mesh.num_faces(), t, s, strip, span, refine_ms, refine_total_ms,
                                           connectivity_ms, strip_ms);
+            gltf.add_level(level, cage, strip, j, true, o.allow_non_manifold);
             if (o.json)
                 levels.push_back(std::move(j));
             else
@@ -244,6 +249,7 @@ int run_subdiv(const SubdivOptions& o)
                          cage.num_faces(), total.ms() / 1000);
         }
     }
+    gltf.write({{"input", o.input}, {"fine", o.fine}, {"cache_size", o.cache_size}});
     if (o.json)
     {
         nlohmann::json j;
@@ -281,6 +287,7 @@ void register_subdiv(CLI::App& app)
                 "refine cages whose windings disagree (Klein bottles); OpenSubdiv makes those edges sharp");
     c->add_flag("--refine-only", o->refine_only, "refine and time the levels, no strips (memory baseline)");
     c->add_flag("--verify", o->verify, "also check every strip with verify_strip");
+    add_gltf_options(c, o->gltf, true);
     commands().push_back({c, [o] { return run_subdiv(*o); }});
 }
 

@@ -14,6 +14,7 @@ void register_commands(CLI::App& app)
 {
     register_bench(app);
     register_gen(app);
+    register_render(app);
     register_strip(app);
     register_subdiv(app);
     register_verify(app);
