@@ -25,7 +25,7 @@ for f in "$here"/models/*.obj "$shared"/closed_quad/*.obj "$shared"/osd_regressi
       >"$out/$name.json" 2>"$out/$name.err"; then
     rm -f "$out/$name.err"
   else
-    echo "$name: $(tail -n 1 "$out/$name.err")" >>"$out/skipped.txt"
+    echo "$name: $(tail -n 1 "$out/$name.err" | sed -e 's/^hamstrip: error: //' -e "s|^$f: ||")" >>"$out/skipped.txt"
     rm -f "$out/$name.json" "$out/$name.err"
   fi
 done

@@ -259,6 +259,49 @@ TEST_CASE("subdivision: the fine level field is the coarse one doubled", "[subdi
     }
 }
 
+TEST_CASE("subdivision: fine connectivity derived from the coarse level", "[subdivision]")
+{
+    for (const Case& c : generated_cases())
+    {
+        INFO(c.name);
+        subdiv::RefineOptions ro;
+        ro.levels = 2;
+        ro.allow_non_manifold = c.allow_non_manifold;
+        subdiv::Hierarchy h;
+        REQUIRE(subdiv::refine_uniform(c.cage, ro, h).empty());
+        QuadMesh coarse = test::quad_mesh(c.cage);
+        for (uint32_t l = 1; l <= 2; ++l)
+        {
+            const subdiv::Level& level = h.levels[l];
+            QuadMesh built, derived;
+            REQUIRE(build_quad_mesh(level.num_vertices, std::span<const uint32_t>(level.indices), built).ok());
+            REQUIRE(refine_connectivity(coarse, std::vector<uint32_t>(level.indices), level.num_vertices, derived));
+            CHECK(derived.corners == built.corners);
+            CHECK(derived.twin == built.twin);
+            CHECK(derived.num_edges() == built.num_edges());
+            for (uint32_t e = 0; e < derived.num_edges(); ++e)
+                CHECK(derived.edge[derived.edge_halfedge[e]] == e);
+            // Same splits and strips on either connectivity.
+            std::vector<uint8_t> a = test::random_bits(built.num_faces(), l), b = a;
+            const SplitStats sa = hamiltonian_split(built, a), sb = hamiltonian_split(derived, b);
+            CHECK(a == b);
+            CHECK(sa.flips == sb.flips);
+            Strip x, y;
+            REQUIRE(extract_strip(built, a, x));
+            REQUIRE(extract_strip(derived, b, y));
+            CHECK(x.generalized == y.generalized);
+            CHECK(x.gl == y.gl);
+
+            // A level whose corners break the child rule is refused, not mis-connected.
+            std::vector<uint32_t> rotated(level.indices);
+            std::rotate(rotated.begin(), rotated.begin() + 1, rotated.begin() + 4);
+            QuadMesh bad;
+            CHECK_FALSE(refine_connectivity(coarse, std::move(rotated), level.num_vertices, bad));
+            coarse = std::move(built);
+        }
+    }
+}
+
 TEST_CASE("subdivision: parallel is not local, hier is", "[subdivision]")
 {
     // Cube level 1 as the cage, levels 1-3: 6144 faces at the end.

@@ -29,13 +29,15 @@
 // JoinCycles over S finds nothing to join; it still runs, and widens to S = F if it ever had
 // to, so no broken strip can come out.
 //
-// The band width starts as the base level's (the `cache` strategy's choice) and is kept from
-// level to level while it costs at most hier_width_tolerance more FIFO misses than the best
-// candidate width for the cache; otherwise the best candidate takes over. Levels of more than
-// hier_frozen_width_faces faces keep it without a simulation.
+// The band width starts as the base level's (the `cache` strategy's choice). Each fine level
+// simulates the `cache` candidates for the FIFO, three wider ones and the coarse width, and of
+// those within hier_width_tolerance of the fewest misses takes the one that keeps the most
+// inherited diagonals. Once the coarse level has more than hier_frozen_width_faces faces its
+// width is kept without a simulation.
 #include "hamstrip/strategies.h"
 #include "hamstrip/subdivision.h"
 #include "subdivision_detail.h"
+#include "union_find.h"
 
 #include <algorithm>
 #include <cassert>
@@ -45,12 +47,13 @@ namespace hamstrip
 namespace
 {
 
-// Relative extra FIFO misses the coarse level's width may cost and still be kept.
-constexpr double hier_width_tolerance = 0.01;
+// Relative extra FIFO misses a width may cost against the best candidate and still be taken
+// because it keeps more inherited diagonals.
+constexpr double hier_width_tolerance = 0.015;
 
-// Above this many faces a level keeps the coarse level's width without simulating the others:
-// by then the best width has stopped changing from level to level (docs/subdivision.md), and
-// each simulated candidate costs a whole comb, strip and FIFO run.
+// A level whose coarse level has more faces than this keeps the coarse width without
+// simulating the others: by then the best width has stopped changing from level to level
+// (docs/subdivision.md), and each simulated candidate costs a whole comb, strip and FIFO run.
 constexpr uint32_t hier_frozen_width_faces = 1u << 16;
 
 // The offer order of strategy_bands.cpp (class, then distance from the diagonal's own spine)
@@ -76,19 +79,44 @@ uint32_t comb_key(uint32_t pu, uint32_t pv, uint32_t w)
     return cls * (w + 1) + from_spine;
 }
 
-// The comb of width w on the fine level, red tree first (sec. 6.3): zero flips.
-std::vector<uint8_t> nested_comb(const QuadMesh& fine, std::span<const uint32_t> phi, uint32_t w,
-                                 std::vector<uint32_t>& keys)
+// The comb of width w on the fine level (sec. 6.3, as two_colorable_split builds it): the red
+// class is the even levels of phi (coarse vertices and face points), each face's red diagonal
+// is offered in key order to a Kruskal over the red vertices, every other face takes its black
+// diagonal. A spanning red tree makes that a single cycle with no flip. The keys are below
+// 5 (w + 1), so one counting pass orders them, and the colouring comes from phi instead of a
+// search. Returns empty if the red diagonals do not span (a field that is not a 2-colouring).
+std::vector<uint8_t> nested_comb(const QuadMesh& fine, std::span<const uint32_t> phi, uint32_t w)
 {
-    const uint32_t nf = fine.num_faces();
-    keys.resize(2 * size_t(nf));
+    const uint32_t nf = fine.num_faces(), nkeys = 5 * (w + 1);
     const uint32_t* corners = fine.corners.data();
-    for (uint32_t d = 0; d < 2 * nf; ++d)
+    std::vector<uint8_t> bits(nf);
+    std::vector<uint32_t> key(nf), start(size_t(nkeys) + 1, 0);
+    for (uint32_t f = 0; f < nf; ++f)
     {
-        const uint32_t* q = corners + 4 * (d >> 1) + (d & 1u);
-        keys[d] = comb_key(phi[q[0]], phi[q[2]], w);
+        const uint32_t* q = corners + 4 * f;
+        const uint32_t b = phi[q[0]] & 1u; // corner 0 on an odd level: the red diagonal is (1,3)
+        bits[f] = uint8_t(b ^ 1u);         // black until the red tree takes it
+        key[f] = comb_key(phi[q[b]], phi[q[b + 2]], w);
+        ++start[key[f] + 1];
     }
-    return two_colorable_split(fine, keys);
+    for (uint32_t k = 0; k < nkeys; ++k)
+        start[k + 1] += start[k];
+    std::vector<uint32_t> order(nf);
+    for (uint32_t f = 0; f < nf; ++f)
+        order[start[key[f]]++] = f;
+    uint32_t red = 0;
+    for (uint32_t v = 0; v < fine.num_vertices; ++v)
+        red += phi[v] != invalid_index && (phi[v] & 1u) == 0;
+    detail::UnionFind trees(fine.num_vertices);
+    uint32_t joins = 0;
+    for (uint32_t f : order)
+    {
+        const uint32_t* q = corners + 4 * f;
+        const uint32_t b = bits[f] ^ 1u;
+        if (trees.join(q[b], q[b + 2])) bits[f] = uint8_t(b), ++joins;
+    }
+    if (joins + 1 != red) bits.clear();
+    return bits;
 }
 
 } // namespace
@@ -160,21 +188,25 @@ LevelSplit hier_fine_split(const QuadMesh& fine, std::span<const uint8_t> coarse
     assert(plan.source < fine.num_vertices && !plan.field.empty() && plan.field.size() <= fine.num_vertices);
     std::vector<uint32_t> phi = nested_field(fine, plan.field);
 
-    // Candidate widths for the FIFO, each simulated. The coarse level's width is kept while it
-    // costs at most hier_width_tolerance more misses than the best: with the same odd W the
-    // fine spines at levels 2kW are the coarse spines, so changing W changes every spine.
-    std::vector<uint32_t> keys;
+    // Candidate widths: those of the `cache` strategy for the FIFO, the coarse level's, and a
+    // few wider ones (fewer spines, so fewer inherited children turned). Each is simulated; of
+    // those within hier_width_tolerance of the fewest misses the one keeping the most inherited
+    // diagonals wins, the coarse width on a tie (same odd W: the spines nest).
     std::vector<uint8_t> best_bits;
     struct Candidate
     {
         uint32_t width;
         uint64_t misses;
+        uint32_t kept;
         std::vector<uint8_t> bits;
     };
     std::vector<Candidate> candidates;
     std::vector<uint32_t> widths = band_widths_for_cache(cache_size);
-    if (plan.width != 0 && fine.num_faces() > hier_frozen_width_faces)
-        widths.assign(1, plan.width); // large level: the coarse width, simulated no more
+    const uint32_t widest = widths.back();
+    for (uint32_t w : {widest + 2, widest + 6, 2 * widest - 1})
+        widths.push_back(w);
+    if (plan.width != 0 && fine.num_faces() > 4 * hier_frozen_width_faces)
+        widths.assign(1, plan.width); // the coarse level was large: its width, simulated no more
     else if (plan.width != 0 && std::find(widths.begin(), widths.end(), plan.width) == widths.end())
         widths.push_back(plan.width);
     uint64_t best_misses = ~uint64_t(0);
@@ -182,17 +214,26 @@ LevelSplit hier_fine_split(const QuadMesh& fine, std::span<const uint8_t> coarse
     for (uint32_t w : widths)
     {
         w = std::max(3u, w | 1u);
-        std::vector<uint8_t> bits = nested_comb(fine, phi, w, keys);
-        if (bits.empty() || !extract_strip(fine, bits, strip)) continue; // not 2-colourable: not a CC level
-        const uint64_t misses = fifo_cache_misses(strip.triangles, fine.num_vertices, cache_size);
+        std::vector<uint8_t> bits = nested_comb(fine, phi, w);
+        if (bits.empty()) continue; // not 2-colourable: not a Catmull-Clark level
+        uint64_t misses = 0;        // a single candidate needs no simulation
+        if (widths.size() > 1)
+        {
+            if (!extract_strip(fine, bits, strip)) continue;
+            misses = fifo_cache_misses(strip.triangles, fine.num_vertices, cache_size);
+        }
         best_misses = std::min(best_misses, misses);
-        candidates.push_back({w, misses, std::move(bits)});
+        uint32_t kept = 0;
+        for (uint32_t c = 0; c < fine.num_faces(); ++c)
+            kept += is_inherited_child(c, coarse_bits) && bits[c] == coarse_bits[c >> 2];
+        candidates.push_back({w, misses, kept, std::move(bits)});
     }
     const Candidate* pick = nullptr;
     for (const Candidate& c : candidates)
-        if (!pick || c.misses < pick->misses) pick = &c;
-    for (const Candidate& c : candidates)
-        if (c.width == plan.width && double(c.misses) <= double(best_misses) * (1.0 + hier_width_tolerance)) pick = &c;
+    {
+        if (double(c.misses) > double(best_misses) * (1.0 + hier_width_tolerance)) continue;
+        if (!pick || c.kept > pick->kept || (c.kept == pick->kept && c.width == plan.width)) pick = &c;
+    }
     uint32_t width = 0;
     if (pick) width = pick->width, best_bits = pick->bits;
     if (best_bits.empty())

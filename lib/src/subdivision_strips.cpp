@@ -191,6 +191,57 @@ LevelSplit steer_inherited(const QuadMesh& fine, std::span<const uint8_t> coarse
     return out;
 }
 
+bool refine_connectivity(const QuadMesh& coarse, std::vector<uint32_t>&& fine_corners, uint32_t fine_vertices,
+                         QuadMesh& out)
+{
+    const uint32_t ncf = coarse.num_faces();
+    if (fine_corners.size() != 16 * size_t(ncf)) return false;
+    out.num_vertices = fine_vertices;
+    out.corners = std::move(fine_corners);
+    const uint32_t nh = 16 * ncf;
+    out.twin.resize(nh);
+    uint32_t* twin = out.twin.data();
+    // Child k of coarse face f holds, at its slots k, k+1, k+2, k+3: p_k, the edge point of
+    // p_k p_{k+1}, the face point, the edge point of p_{k-1} p_k (subdivision.h). Its halfedge
+    // at slot k is the first half of coarse halfedge 4f+k; the halfedge at slot k of child
+    // k+1 is its second half.
+    auto half = [](uint32_t f, uint32_t k, uint32_t which) {
+        const uint32_t child = 4 * f + ((k + which) & 3u);
+        return 4 * child + k;
+    };
+    for (uint32_t f = 0; f < ncf; ++f)
+        for (uint32_t k = 0; k < 4; ++k)
+        {
+            // Interior: child k's (E_k -> F) at slot k+1 and child k+1's (F -> E_k) at slot k+3.
+            const uint32_t a = 4 * (4 * f + k) + ((k + 1) & 3u), b = 4 * (4 * f + ((k + 1) & 3u)) + ((k + 3) & 3u);
+            twin[a] = b, twin[b] = a;
+            // Outer: the halves of coarse halfedge h = 4f+k against those of its twin.
+            const uint32_t h = 4 * f + k, t = coarse.twin[h], g = t >> 2, m = t & 3u;
+            const bool same = coarse.twin_same_direction(h);
+            twin[half(f, k, 0)] = half(g, m, same ? 0 : 1);
+            twin[half(f, k, 1)] = half(g, m, same ? 1 : 0);
+        }
+    out.edge.resize(nh);
+    out.edge_halfedge.clear();
+    out.edge_halfedge.reserve(nh / 2);
+    for (uint32_t h = 0; h < nh; ++h)
+    {
+        const uint32_t t = twin[h];
+        if (t >= nh || twin[t] != h || t == h) return false;
+        // The twin must lie on the same edge: its ends are h's ends, in either order.
+        const uint32_t u = out.from(h), v = out.to(h), tu = out.from(t), tv = out.to(t);
+        if (!((u == tv && v == tu) || (u == tu && v == tv)) || u == v) return false;
+        if (h < t)
+        {
+            out.edge[h] = uint32_t(out.edge_halfedge.size());
+            out.edge_halfedge.push_back(h);
+        }
+        else
+            out.edge[h] = out.edge[t];
+    }
+    return true;
+}
+
 uint32_t coarse_triangle_of(uint32_t fine_triangle, std::span<const uint8_t> coarse_bits,
                             std::span<const uint8_t> fine_bits)
 {

@@ -102,13 +102,17 @@ int run_subdiv(const SubdivOptions& o)
     if (o.fine == "all")
         strategies.assign(fine_strategies().begin(), fine_strategies().end());
     else
-    {
-        FineStrategy s;
-        if (!parse_fine_strategy(o.fine, s))
-            throw Error(exit_usage, "--fine " + o.fine + ": unknown (parallel, orthogonal, hier, fresh, native, all)");
-        strategies.push_back(s);
-    }
-    const bool tagged = strategies.size() > 1; // --fine all: the strategy goes into file names
+        for (size_t at = 0; at <= o.fine.size();)
+        {
+            const size_t comma = std::min(o.fine.find(',', at), o.fine.size());
+            const std::string name = o.fine.substr(at, comma - at);
+            FineStrategy s;
+            if (!parse_fine_strategy(name, s))
+                throw Error(exit_usage, "--fine " + name + ": unknown (parallel, orthogonal, hier, fresh, native, all)");
+            if (std::find(strategies.begin(), strategies.end(), s) == strategies.end()) strategies.push_back(s);
+            at = comma + 1;
+        }
+    const bool tagged = strategies.size() > 1; // several: the strategy goes into file names
     GltfExport gltf(o.gltf, o.input);
     if (gltf.enabled() && (tagged || o.refine_only)) throw Error(exit_usage, "--gltf needs one --fine strategy and strips");
 
@@ -143,6 +147,7 @@ int run_subdiv(const SubdivOptions& o)
                     "strategy", "acmr16", "acmr32", "acmr64", "kept", "span50", "span75", "span95", "flips",
                     "refine_ms", "strip_ms");
     bool progress = false;
+    QuadMesh coarse; // the last strip level's connectivity
     for (uint32_t level = 0; level <= o.levels; ++level)
     {
         Timer stage;
@@ -185,10 +190,16 @@ int run_subdiv(const SubdivOptions& o)
             continue;
         }
         stage.lap();
+        // From the coarse level's connectivity in one pass where there is one (subdivision.h),
+        // else (the base level, or should its check ever fail) by sorting the edges.
         QuadMesh mesh;
-        if (const Diagnostic d = build_quad_mesh(cage.num_vertices(), cage.face_sizes, cage.indices, mesh); !d.ok())
-            throw Error(level == 0 ? exit_topology : exit_internal, o.input + ": level " + std::to_string(level) +
-                                                                         ": " + d.message());
+        if (coarse.num_faces() == 0 || !refine_connectivity(coarse, std::vector<uint32_t>(cage.indices),
+                                                            cage.num_vertices(), mesh))
+            if (const Diagnostic d = build_quad_mesh(cage.num_vertices(), cage.face_sizes, cage.indices, mesh);
+                !d.ok())
+                throw Error(level == 0 ? exit_topology : exit_internal, o.input + ": level " +
+                                                                             std::to_string(level) + ": " +
+                                                                             d.message());
         const double connectivity_ms = stage.lap();
 
         for (Track& t : tracks)
@@ -242,6 +253,7 @@ int run_subdiv(const SubdivOptions& o)
             }
             t.bits = std::move(s.bits);
         }
+        coarse = std::move(mesh);
         if (total.ms() > 1000 || progress)
         {
             progress = true;
@@ -274,9 +286,10 @@ void register_subdiv(CLI::App& app)
     c->add_option("--levels", o->levels, "refinement levels (strips on 0..N; from 1 for a non-quad cage)")
         ->required()
         ->check(CLI::Range(0u, 15u));
-    c->add_option("--fine", o->fine, "parallel, orthogonal, hier, fresh, native, or all")->capture_default_str();
+    c->add_option("--fine", o->fine, "parallel, orthogonal, hier, fresh, native, a comma-separated list, or all")
+        ->capture_default_str();
     c->add_option("-o,--output-dir", o->out_dir,
-                  "write DIR/level-L.obj, level-L[.S].tris.obj and level-L[.S].strip (S with --fine all)");
+                  "write DIR/level-L.obj, level-L[.S].tris.obj and level-L[.S].strip (S with several strategies)");
     c->add_flag("--json", o->json, "print the per-level metrics as JSON on stdout");
     c->add_option("--cache-size", o->cache_size, "FIFO size that fresh and hier tune their band width for")
         ->capture_default_str()

@@ -87,6 +87,17 @@ LevelSplit split_base_level(const QuadMesh& mesh, std::vector<uint8_t> base);
 LevelSplit split_fine_level(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, FineStrategy strategy,
                             LevelOptions& options);
 
+// The connectivity of a fine level derived from its coarse level's in one pass, instead of
+// build_quad_mesh's sort of every edge: child k of coarse face f is fine face 4f + k with the
+// rotation of subdiv.h, so each fine halfedge's twin is either inside the same coarse face or a
+// half of the coarse twin (the same half or the other one, as the coarse twin runs with or
+// against it). Edge ids are numbered in order of their lower halfedge. Every twin pair is
+// checked against the corners (same edge, and twin of twin is itself); returns false, leaving
+// `out` unspecified, if one is not, so that a caller can fall back to build_quad_mesh.
+// fine_corners: 16 * coarse.num_faces() indices. O(F).
+bool refine_connectivity(const QuadMesh& coarse, std::vector<uint32_t>&& fine_corners, uint32_t fine_vertices,
+                         QuadMesh& out);
+
 // The BFS level field of a fine level from its coarse level's, without a search: Catmull-Clark
 // refinement doubles graph distances between coarse vertices, so a coarse vertex gets 2 phi, an
 // edge point 2 min + 1 over its edge's ends and a face point 2 min + 2 over its face's corners
