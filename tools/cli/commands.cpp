@@ -15,6 +15,7 @@ void register_commands(CLI::App& app)
     register_bench(app);
     register_gen(app);
     register_render(app);
+    register_scale(app);
     register_strip(app);
     register_subdiv(app);
     register_verify(app);

@@ -27,6 +27,7 @@ int run_selected(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_gen(CLI::App& app);
 void register_render(CLI::App& app);
+void register_scale(CLI::App& app);
 void register_strip(CLI::App& app);
 void register_subdiv(CLI::App& app);
 void register_verify(CLI::App& app);
