@@ -110,3 +110,50 @@ TEST_CASE("band_diagonals: the comb keeps swaps well below random diagonals", "[
     for (uint32_t k : {16u, 32u, 64u})
         CHECK(fifo_acmr(bands.triangles, mesh.num_vertices, k) < fifo_acmr(random.triangles, mesh.num_vertices, k));
 }
+
+TEST_CASE("cache_strategy: no grid width beats the width it keeps", "[strategies]")
+{
+    // The search scores each layout on its whole strip for meshes of at most 2^18 triangles,
+    // so its pick must have no more misses than any width of the grid it searched.
+    for (const char* name : {"torus", "cube", "genus"})
+    {
+        const QuadMesh mesh = test::quad_mesh(std::string(name) == "torus" ? make_torus(40, 36)
+                                              : std::string(name) == "cube" ? make_cube(4)
+                                                                             : make_genus(2, 3));
+        for (uint32_t k : {16u, 32u, 64u})
+        {
+            INFO(name << " k=" << k);
+            Strip strip;
+            const StrategyResult r = cache_strategy(mesh, k);
+            REQUIRE(extract_strip(mesh, r.bits, strip));
+            const uint64_t kept = fifo_cache_misses(strip.triangles, mesh.num_vertices, k);
+            for (uint32_t w : cache_width_grid(k))
+            {
+                const StrategyResult g = finish_split(mesh, band_diagonals(mesh, {w}), "bands");
+                REQUIRE(extract_strip(mesh, g.bits, strip));
+                CHECK(kept <= fifo_cache_misses(strip.triangles, mesh.num_vertices, k));
+            }
+        }
+    }
+}
+
+TEST_CASE("band_diagonals: an explicit field source", "[strategies]")
+{
+    const QuadMesh mesh = test::quad_mesh(make_genus(3, 2));
+    // The default source is the double sweep's far vertex: the lowest-numbered vertex of the last
+    // level of a search from corner 0. Naming it gives the same layout.
+    const std::vector<uint32_t> level = vertex_levels(mesh, mesh.corners[0]);
+    uint32_t far = mesh.corners[0];
+    for (uint32_t v = 0; v < level.size(); ++v)
+        if (level[v] != invalid_index && level[v] > level[far]) far = v;
+    const DiagonalChoice by_default = band_diagonals(mesh, {13});
+    CHECK(band_diagonals(mesh, {13, far}).bits == by_default.bits);
+    // A source outside the mesh falls back to the double sweep.
+    CHECK(band_diagonals(mesh, {13, mesh.num_vertices + 5}).bits == by_default.bits);
+    // Another source draws other bands, still one strip with no flip (2-colourable mesh).
+    const uint32_t other = mesh.corners[4 * (mesh.num_faces() / 2)];
+    const StrategyResult r = finish_split(mesh, band_diagonals(mesh, {13, other}), "bands");
+    CHECK(r.split.cycles_after_join == 1);
+    CHECK(r.split.flips == 0);
+    CHECK_FALSE(r.fell_back);
+}

@@ -164,9 +164,48 @@ bool detail::red_tree_split(const QuadMesh& mesh, std::span<const uint8_t> red_b
 {
     const uint32_t nf = mesh.num_faces();
     assert(red_bit.size() == nf && red_key.size() == nf);
-    sorted_by_key(red_key, scratch, scratch.order);
-    detail::UnionFind red(mesh.num_vertices);
     const uint32_t* corners = mesh.corners.data();
+    // Kruskal reads the diagonals' ends in key order. Gathering them from the corner array in
+    // that order is one cache miss per face on a large mesh (a key class is spread over the
+    // whole surface), so the counting sort carries the ends along with the face: the loop
+    // below then streams. Large keys take the radix sort and gather.
+    uint32_t max_key = 0;
+    for (uint32_t k : red_key)
+        max_key = std::max(max_key, k);
+    std::vector<uint32_t>& order = scratch.order;
+    std::vector<uint32_t>& ends = scratch.tmp;
+    order.resize(nf);
+    ends.resize(2 * size_t(nf));
+    if (max_key < 0xffffu)
+    {
+        scratch.count.assign(size_t(max_key) + 2, 0u);
+        uint32_t* count = scratch.count.data();
+        for (uint32_t f = 0; f < nf; ++f)
+            ++count[red_key[f] + 1];
+        for (uint32_t k = 1; k <= max_key + 1; ++k)
+            count[k] += count[k - 1];
+        for (uint32_t f = 0; f < nf; ++f)
+        {
+            const uint32_t i = count[red_key[f]]++, b = red_bit[f];
+            order[i] = f;
+            ends[2 * size_t(i)] = corners[4 * f + b];
+            ends[2 * size_t(i) + 1] = corners[4 * f + b + 2];
+        }
+    }
+    else
+    {
+        std::vector<uint32_t> sorted;
+        sorted_by_key(red_key, scratch, sorted);
+        ends.resize(2 * size_t(nf)); // sorted_by_key used tmp as its buffer
+        for (uint32_t i = 0; i < nf; ++i)
+        {
+            const uint32_t f = sorted[i], b = red_bit[f];
+            order[i] = f;
+            ends[2 * size_t(i)] = corners[4 * f + b];
+            ends[2 * size_t(i) + 1] = corners[4 * f + b + 2];
+        }
+    }
+    detail::UnionFind red(mesh.num_vertices);
     bits.resize(nf);
     uint8_t* out = bits.data();
     // Every face starts on its black diagonal; faces whose red diagonal joins two red trees
@@ -174,11 +213,13 @@ bool detail::red_tree_split(const QuadMesh& mesh, std::span<const uint8_t> red_b
     for (uint32_t f = 0; f < nf; ++f)
         out[f] = uint8_t(red_bit[f] ^ 1u);
     uint32_t joins = 0;
-    for (uint32_t f : scratch.order)
-    {
-        const uint32_t b = red_bit[f];
-        if (red.join(corners[4 * f + b], corners[4 * f + b + 2])) out[f] = uint8_t(b), ++joins;
-    }
+    for (uint32_t i = 0; i < nf; ++i)
+        if (red.join(ends[2 * size_t(i)], ends[2 * size_t(i) + 1]))
+        {
+            const uint32_t f = order[i];
+            out[f] = red_bit[f];
+            ++joins;
+        }
     return joins + 1 == red_vertices;
 }
 

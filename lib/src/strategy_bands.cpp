@@ -151,9 +151,8 @@ DiagonalChoice band_choice(const QuadMesh& mesh, const BandField& field, uint32_
     // first, so teeth grow outward from the spine one level at a time and a vertex that two
     // teeth could reach joins the one nearer the spine (measured: 0.709 -> 0.626 at k = 16 for
     // W = 13).
-    auto key = [&](uint32_t pu, uint32_t pv)
+    auto level_key = [w](uint32_t lo, uint32_t spread)
     {
-        const uint32_t lo = std::min(pu, pv), spread = std::max(pu, pv) - lo;
         uint32_t cls = irregular, phase = 2;
         if (spread == 0)
             cls = lo % w == 0 ? spine : side, phase = lo & 1u;
@@ -162,6 +161,21 @@ DiagonalChoice band_choice(const QuadMesh& mesh, const BandField& field, uint32_
         const uint32_t m = lo % (2 * w), own = (lo & 1u) ? (m + w) % (2 * w) : m;
         const uint32_t from_spine = std::min(own, 2 * w - own); // <= w
         return (phase * classes + cls) * (w + 1) + from_spine;
+    };
+    // The key depends only on the lower level and the spread (0, 1 or 2: BFS levels of a face's
+    // corners differ by at most 2), so it is tabulated per level: no division per diagonal.
+    uint32_t levels = 0;
+    for (uint32_t p : field.phi)
+        if (p != invalid_index) levels = std::max(levels, p + 1);
+    std::vector<uint32_t>& table = scratch.level_keys;
+    table.resize(3 * size_t(levels));
+    for (uint32_t lo = 0; lo < levels; ++lo)
+        for (uint32_t spread = 0; spread < 3; ++spread)
+            table[3 * lo + spread] = level_key(lo, spread);
+    auto key = [&](uint32_t pu, uint32_t pv)
+    {
+        const uint32_t lo = std::min(pu, pv);
+        return table[3 * lo + (std::max(pu, pv) - lo)];
     };
 
     DiagonalChoice out;
@@ -202,9 +216,10 @@ DiagonalChoice band_choice(const QuadMesh& mesh, const BandField& field, uint32_
 }
 
 uint64_t strip_fifo_misses(const QuadMesh& mesh, std::span<const uint8_t> bits, uint32_t cache_size,
-                           std::vector<uint32_t>& stamp)
+                           std::vector<uint32_t>& stamp, uint32_t max_triangles)
 {
     const uint32_t nf = mesh.num_faces(), nt = 2 * nf;
+    const bool whole = max_triangles >= nt;
     if (6 * uint64_t(nf) >= invalid_index)
     {
         // Miss counts could overflow 32-bit stamps: score through the strip itself.
@@ -226,7 +241,8 @@ uint64_t strip_fifo_misses(const QuadMesh& mesh, std::span<const uint8_t> bits, 
     // across one original edge and leave across the other; its vertices in quad winding.
     const uint32_t h_start = bit[0] & 1u;
     uint32_t h = h_start;
-    for (uint32_t t = 0; t < nt; ++t)
+    const uint32_t walk = whole ? nt : max_triangles;
+    for (uint32_t t = 0; t < walk; ++t)
     {
         const uint32_t f = h >> 2, bf = bit[f] & 1u, l = (h - bf) & 3u;
         const uint32_t base = bf + 2 * (l >> 1);
@@ -237,16 +253,17 @@ uint64_t strip_fifo_misses(const QuadMesh& mesh, std::span<const uint8_t> bits, 
         h = twin[4 * f + (((l ^ 1u) + bf) & 3u)];
         if (h == h_start && t + 1 < nt) return ~uint64_t(0); // closed early: several cycles
     }
-    return h == h_start ? misses : ~uint64_t(0);
+    return !whole || h == h_start ? misses : ~uint64_t(0);
 }
 
 uint64_t BestLayout::offer(const QuadMesh& mesh, DiagonalChoice choice, const char* name, uint32_t cache_size,
-                           std::vector<uint32_t>& stamp)
+                           std::vector<uint32_t>& stamp, uint32_t max_triangles)
 {
     const bool unsplit = !choice.candidates_are_all_faces && choice.flip_candidates.empty();
     StrategyResult r;
     if (!unsplit) r = finish_split(mesh, std::move(choice), name);
-    const uint64_t misses = strip_fifo_misses(mesh, unsplit ? choice.bits : r.bits, cache_size, stamp);
+    const uint64_t misses =
+        strip_fifo_misses(mesh, unsplit ? choice.bits : r.bits, cache_size, stamp, max_triangles);
     if (!have_ || misses < misses_)
     {
         have_ = true, split_ = !unsplit, misses_ = misses, name_ = name;

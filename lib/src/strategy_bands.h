@@ -35,6 +35,7 @@ struct BandScratch
     ForestScratch forest;
     std::vector<uint8_t> red_bit;
     std::vector<uint32_t> keys;
+    std::vector<uint32_t> level_keys;
     std::vector<uint32_t> stamp;
 };
 
@@ -44,9 +45,17 @@ DiagonalChoice band_choice(const QuadMesh& mesh, const BandField& field, uint32_
 
 // FIFO misses (cache of cache_size entries, as fifo_cache_misses) of the triangle list that
 // extract_strip would write for bits, walked without writing it; ~0 when the bits do not
-// define one cycle over every triangle. O(F), no allocation once stamp has V entries.
+// define one cycle over every triangle. With max_triangles below 2F, only the strip's first
+// max_triangles triangles are walked and scored, and whether the bits form one cycle is not
+// checked. O(min(F, max_triangles)), no allocation once stamp has V entries.
 uint64_t strip_fifo_misses(const QuadMesh& mesh, std::span<const uint8_t> bits, uint32_t cache_size,
-                           std::vector<uint32_t>& stamp);
+                           std::vector<uint32_t>& stamp, uint32_t max_triangles = invalid_index);
+
+// How much of each candidate strip the strategies that compare layouts score: the strip's first
+// 2^18 triangles. Misses are local along the strip and a band layout is the same everywhere on
+// the mesh, so on larger meshes a prefix ranks the layouts as the whole strip does, at a bounded
+// cost; the winner is still split, checked and reported in full.
+inline constexpr uint32_t score_prefix_triangles = 1u << 18;
 
 // Keeps the layout with the fewest FIFO misses among those offered. A layout that needs no flip
 // (every 2-colourable one, sec. 6.3) is scored on its own bits and split only if it wins, so
@@ -55,9 +64,10 @@ uint64_t strip_fifo_misses(const QuadMesh& mesh, std::span<const uint8_t> bits, 
 class BestLayout
 {
   public:
-    // Returns the layout's misses (~0 when it is not one cycle yet, which loses).
+    // Returns the layout's misses (~0 when it is not one cycle yet, which loses), over at most
+    // max_triangles of its strip (strip_fifo_misses).
     uint64_t offer(const QuadMesh& mesh, DiagonalChoice choice, const char* name, uint32_t cache_size,
-                   std::vector<uint32_t>& stamp);
+                   std::vector<uint32_t>& stamp, uint32_t max_triangles = invalid_index);
     StrategyResult finish(const QuadMesh& mesh);
 
   private:

@@ -123,13 +123,20 @@ DiagonalChoice spiral_diagonals(const QuadMesh& mesh, Traversal traversal);
 // each band back and forth. Zero flips on 2-colourable meshes; S of figure 10 otherwise. O(F).
 DiagonalChoice band_diagonals(const QuadMesh& mesh, const BandOptions& options);
 
-// Candidate band widths for a FIFO cache of `cache_size` entries, widest last. O(1).
+// Candidate band widths for a FIFO cache of `cache_size` entries, widest last: three widths
+// around the one a FIFO of that size holds (the subdivision pipeline's set). O(1).
 std::vector<uint32_t> band_widths_for_cache(uint32_t cache_size);
+
+// The grid the `cache` strategy searches for a FIFO of `cache_size` entries, widest last; for
+// cache_size > 16 it then tries the midpoints around the grid's best width. O(1).
+std::vector<uint32_t> cache_width_grid(uint32_t cache_size);
 
 struct StrategyResult;
 
-// `cache` (strategy_cache.cpp): band_diagonals at each candidate width for cache_size, each
-// split and simulated under a FIFO of cache_size; the fewest misses wins. O(F) (three runs).
+// `cache` (strategy_cache.cpp): band_diagonals over cache_width_grid(cache_size) and, above 16,
+// two refining widths, each simulated under a FIFO of cache_size on one shared level field (on
+// meshes of more than 2^18 triangles, over each strip's first 2^18); the fewest misses wins.
+// O(F) (four to six layouts).
 StrategyResult cache_strategy(const QuadMesh& mesh, uint32_t cache_size);
 
 // `short` (strategy_short.cpp): the widest band layout (fewest swaps, so the shortest plain GL
