@@ -31,6 +31,49 @@ std::vector<uint32_t> cache_width_grid(uint32_t cache_size)
     return {9, 17, 29, 45};
 }
 
+namespace
+{
+
+// The local improvement pass (issue 3's suggestion): flipping a face whose two triangles lie on
+// the one cycle splits it in two (paper, sec. 5, figure 3, read backwards), and flipping a
+// nearby face whose triangles then lie on different cycles joins them again, so a pair of
+// flips moves between single strips that differ in two faces. The strip reorders globally when
+// it is cut and rejoined, so each pair is scored by walking the whole strip (exact FIFO
+// misses); a pair that does not give one cycle scores ~0 and is undone. First improvement,
+// deterministic (fixed-seed xorshift), stopped after `trials` pairs. Returns the pairs kept.
+uint32_t improve_by_flip_pairs(const QuadMesh& mesh, std::vector<uint8_t>& bits, uint32_t cache_size,
+                               std::vector<uint32_t>& stamp, uint32_t trials)
+{
+    const uint32_t nf = mesh.num_faces();
+    uint64_t misses = detail::strip_fifo_misses(mesh, bits, cache_size, stamp);
+    uint64_t state = 0x9e3779b97f4a7c15ull;
+    auto next = [&]
+    {
+        state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+        return state;
+    };
+    uint32_t kept = 0;
+    for (uint32_t t = 0; t < trials; ++t)
+    {
+        const uint64_t r = next();
+        const uint32_t f = uint32_t(r % nf);
+        // The partner: one to three steps across edges, so that the two flips stay local.
+        uint32_t g = f;
+        for (uint32_t step = 0, steps = 1 + uint32_t((r >> 32) % 3); step < steps; ++step)
+            g = mesh.twin[4 * g + ((r >> (40 + 2 * step)) & 3u)] >> 2;
+        if (g == f) continue;
+        bits[f] ^= 1u, bits[g] ^= 1u;
+        const uint64_t m = detail::strip_fifo_misses(mesh, bits, cache_size, stamp);
+        if (m < misses)
+            misses = m, ++kept;
+        else
+            bits[f] ^= 1u, bits[g] ^= 1u;
+    }
+    return kept;
+}
+
+} // namespace
+
 StrategyResult cache_strategy(const QuadMesh& mesh, uint32_t cache_size)
 {
     // One level field for every width; each layout scored by walking its strip through the
@@ -63,7 +106,29 @@ StrategyResult cache_strategy(const QuadMesh& mesh, uint32_t cache_size)
         offer((best_width + below) / 2);
         offer((best_width + above) / 2);
     }
-    return best.finish(mesh);
+    StrategyResult result = best.finish(mesh);
+
+    // Pairs of flips, within a work budget of improve_budget_triangles walked triangles, and only
+    // where that allows at least improve_min_trials pairs (small meshes: on large ones a few
+    // hundred pairs cannot move the average, and the bounded budget keeps `cache` O(F)).
+    const uint64_t nt = 2 * uint64_t(mesh.num_faces());
+    const uint64_t trials = std::min<uint64_t>(improve_max_trials, improve_budget_triangles / nt);
+    if (trials >= improve_min_trials && result.split.cycles_after_join == 1)
+    {
+        const std::vector<uint8_t> before = result.bits;
+        result.improved_pairs =
+            improve_by_flip_pairs(mesh, result.bits, cache_size, scratch.stamp, uint32_t(trials));
+        if (result.improved_pairs != 0)
+        {
+            // The kept pairs were each checked to give one cycle; the split checks it again.
+            std::vector<uint8_t> check = result.bits;
+            const SplitStats again = hamiltonian_split(mesh, check);
+            if (again.cycles_before_join != 1 || check != result.bits)
+                result.bits = before, result.improved_pairs = 0;
+            result.components = diagonal_components(mesh, result.bits);
+        }
+    }
+    return result;
 }
 
 } // namespace hamstrip

@@ -136,7 +136,11 @@ struct StrategyResult;
 // `cache` (strategy_cache.cpp): band_diagonals over cache_width_grid(cache_size) and, above 16,
 // two refining widths, each simulated under a FIFO of cache_size on one shared level field (on
 // meshes of more than 2^18 triangles, over each strip's first 2^18); the fewest misses wins.
-// O(F) (four to six layouts).
+// O(F) (four to six layouts). Then, on meshes small enough that improve_budget_triangles allows
+// improve_min_trials pairs, the local improvement by pairs of flips (strategy_cache.cpp), at
+// most improve_max_trials pairs, each scored by a walk of the whole strip: O(budget).
+inline constexpr uint64_t improve_budget_triangles = uint64_t(1) << 26;
+inline constexpr uint64_t improve_min_trials = 256, improve_max_trials = 8192;
 StrategyResult cache_strategy(const QuadMesh& mesh, uint32_t cache_size);
 
 // `short` (strategy_short.cpp): the widest band layout (fewest swaps, so the shortest plain GL
@@ -163,6 +167,8 @@ struct StrategyResult
     uint32_t min_flip_set = 0;     // C + F - V
     uint32_t components = 0;       // components of D after the split
     bool fell_back = false;        // S did not suffice; JoinCycles then ran over every face
+    uint32_t improved_pairs = 0;   // cache: pairs of flips the local improvement pass kept (each
+                                   // changes two faces after the split; not counted in split.flips)
 };
 
 // "default", "random", "valence", "spiral", "bands", "cache", "short" (in that order).
