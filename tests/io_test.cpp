@@ -415,6 +415,49 @@ TEST_CASE("read_mesh: OFF and PLY details OpenMesh would misread", "[io]")
                   {"line 4", "unknown property type 'quaternion'"});
 }
 
+TEST_CASE("read_mesh: files that would hang or abort OpenMesh's readers are refused first", "[io]")
+{
+    // Each of these, handed to OpenMesh 9.0 unguarded, aborts the process on an assertion, spins
+    // in its PLY header loop, or prints to the console: the guard must catch them.
+    TempDir dir;
+    std::string om(reinterpret_cast<const char*>(cube_om), sizeof cube_om);
+    REQUIRE(uint8_t(om[16]) == 0x00);
+    REQUIRE(uint8_t(om[17]) == 0x16); // vertex positions, float, 3 components
+    std::string om2d = om;
+    om2d[17] = char(0x0e); // 2 components
+    require_error(dir.write("dim.om", om2d), {"OM chunk at byte 16", "positions with 2 components"});
+    require_error(dir.write("cut.om", om.substr(0, 190)), {"OM chunk at byte", "the file ends inside it"});
+    std::string omv = om;
+    omv[3] = char(0x63); // version 3.3
+    require_error(dir.write("ver.om", omv), {"OM format version 3.3"});
+
+    std::string ply = cube_ply_ascii();
+    ply.replace(ply.find("1.0"), 3, "1e391");
+    require_error(dir.write("ver.ply", ply), {"line 2", "bad format line"});
+    require_error(dir.write("noend.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"), {"no end_header"});
+    require_error(dir.write("count.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\nend_header\n"),
+                  {"99999999999 vertex elements"});
+    std::string bin = cube_ply_binary();
+    std::string commented = bin;
+    commented.insert(commented.find("end_header"), "comment just before the end\n");
+    require_error(dir.write("comment.ply", commented), {"end_header not alone"});
+    std::string listed = cube_ply_ascii();
+    listed.insert(listed.find("element face"), "property list uchar float weights\n");
+    require_error(dir.write("list.ply", listed), {"property weights of element vertex", "a list OpenMesh reads as a single value"});
+    std::string before = cube_ply_ascii();
+    before.insert(before.find("property list uchar int vertex_indices"), "property uchar flags\n");
+    require_error(dir.write("before.ply", before), {"property vertex_indices of element face", "after other face properties"});
+    std::string idx32 = cube_ply_ascii();
+    idx32.replace(idx32.find("list uchar int"), 14, "list int32 int");
+    require_error(dir.write("int32.ply", idx32), {"list count type 'int32'"});
+    std::string intx = cube_ply_binary();
+    intx.replace(intx.find("property float x"), 16, "property int x");
+    require_error(dir.write("intx.ply", intx), {"property x of element vertex", "integer type in binary PLY"});
+
+    require_error(dir.write("col.off", "COFF\n3 1 0\n0 0 0 1 2 3 4 5\n1 0 0 1 2 3\n0 1 0 1 2 3\n3 0 1 2\n"),
+                  {"line 3", "vertex 0: more than 4 colour values"});
+}
+
 TEST_CASE("read_mesh: an OBJ material library must be a regular file", "[io]")
 {
     // OpenMesh opens "mtllib" files itself and reads them to the end: /dev/zero would never end.

@@ -152,6 +152,22 @@ struct Tokens
                 return false;
         return true;
     }
+    // Number of tokens left on the current line.
+    size_t line_rest_tokens() const
+    {
+        size_t n = 0;
+        for (size_t i = pos; i < s.size() && s[i] != '\n';)
+        {
+            while (i < s.size() && is_blank(s[i]))
+                ++i;
+            if (i >= s.size() || s[i] == '\n')
+                break;
+            ++n;
+            while (i < s.size() && !is_space(s[i]))
+                ++i;
+        }
+        return n;
+    }
     // Consumes the rest of the current line (std::getline).
     void skip_line()
     {
@@ -512,7 +528,7 @@ GuardResult guard_off(std::string_view s)
         impossible ? "; the header declares " + str(nv) + " vertices and " + str(nf) + " faces, more than the " +
                          str(rest) + " bytes after it can hold"
                    : "";
-    t.skip_line();
+    // No skip to the end of the counts' line: OpenMesh goes straight on with istream >>.
 
     const int per_vertex = h.normal ? 6 : 3;
     for (uint64_t v = 0; v < nv; ++v)
@@ -529,7 +545,11 @@ GuardResult guard_off(std::string_view s)
                 return fail(at_line(t.line) + "vertex " + str(v) + ": " + coord_problem(n, tok) +
                             (tok[0] == '#' ? " (OpenMesh's OFF reader does not skip comments)" : ""));
         }
-        t.skip_line(); // OpenMesh reads colours and texture coordinates from the rest of the line
+        // OpenMesh reads colours and texture coordinates from the rest of the line; with more
+        // than 4 colour values it prints an error straight to the console.
+        if (h.color && t.line_rest_tokens() > (h.texcoord ? 6u : 4u))
+            return fail(at_line(t.line) + "vertex " + str(v) + ": more than 4 colour values");
+        t.skip_line();
     }
     r.face_sizes.reserve(size_t(std::min(nf, rest / 8 + 1)));
     r.face_lines.reserve(size_t(std::min(nf, rest / 8 + 1)));
@@ -562,7 +582,11 @@ GuardResult guard_off(std::string_view s)
                             ", but the file has " + str(nv) + " vertices");
         }
         if (h.color)
+        {
+            if (t.line_rest_tokens() > 4)
+                return fail(at_line(t.line) + "face " + str(f) + ": more than 4 colour values");
             t.skip_line();
+        }
         else if (!t.line_rest_blank())
             return fail(at_line(t.line) + "unexpected values after face " + str(f) +
                         "'s indices (per-face colours need a COFF header)");
@@ -634,6 +658,7 @@ struct PlyProperty
     std::string name;
     PlyType type = PlyType::none;       // scalar type, or the list's item type
     PlyType count_type = PlyType::none; // list count type; none for a scalar
+    uint64_t line = 0;                  // header line, for messages
 };
 
 struct PlyElement
@@ -680,11 +705,14 @@ GuardResult guard_ply(std::string_view s)
     if (!(s.starts_with("ply\n") || s.starts_with("ply\r\n")))
         return fail("line 1: not a PLY file (it does not begin with 'ply')");
 
-    // Header.
+    // Header. OpenMesh reads it token by token with istream >>: a number that fails to parse
+    // (a version of 1e391, a count of 99999999999) or a missing end_header leaves its stream
+    // failed and its header loop spinning forever, logging each turn. Hence the strict checks.
     std::vector<PlyElement> elements;
     int format = -1; // 0 ascii, 1 binary little endian, 2 binary big endian
     uint64_t line = 0;
     size_t pos = 0;
+    size_t stream_pos = 0; // where OpenMesh's header stream stands before reading end_header
     bool ended = false;
     while (pos < s.size() && !ended)
     {
@@ -692,11 +720,16 @@ GuardResult guard_ply(std::string_view s)
         if (end == std::string_view::npos)
             return fail("the header has no end_header line");
         std::string_view ln = s.substr(pos, end - pos);
+        const size_t line_start = pos;
         pos = end + 1;
         ++line;
         if (line == 1)
+        {
+            stream_pos = pos; // std::getline
             continue;
+        }
         std::vector<std::string_view> w;
+        size_t last_token_end = 0;
         for (size_t i = 0; i < ln.size();)
         {
             while (i < ln.size() && is_blank(ln[i]))
@@ -705,16 +738,35 @@ GuardResult guard_ply(std::string_view s)
             while (i < ln.size() && !is_blank(ln[i]))
                 ++i;
             if (i > b)
+            {
                 w.push_back(ln.substr(b, i - b));
+                last_token_end = line_start + i;
+            }
         }
-        if (w.empty() || w[0] == "comment" || w[0] == "obj_info")
+        if (w.empty())
             continue;
         if (w[0] == "end_header")
+        {
             ended = true;
+            break;
+        }
+        stream_pos = w[0] == "comment" ? pos : last_token_end; // comments are read with getline
+        if (w[0] == "comment")
+            continue;
+        if (w[0] == "obj_info")
+        {
+            // OpenMesh takes every word of an unknown line as a keyword of its own.
+            for (std::string_view word : w)
+                if (word == "element" || word == "property" || word == "comment" || word == "end_header" ||
+                    word == "format")
+                    return fail(at_line(line) + "obj_info containing the keyword " + quote(word) +
+                                " (OpenMesh would read it as one)");
+        }
         else if (w[0] == "format")
         {
-            if (w.size() < 2)
-                return fail(at_line(line) + "format line without a format");
+            double version;
+            if (w.size() != 3 || parse_coord(w[2], version) != Num::ok)
+                return fail(at_line(line) + "bad format line (expected 'format TYPE 1.0')");
             if (w[1] == "ascii") format = 0;
             else if (w[1] == "binary_little_endian") format = 1;
             else if (w[1] == "binary_big_endian") format = 2;
@@ -726,6 +778,9 @@ GuardResult guard_ply(std::string_view s)
             bool overflow;
             if (w.size() != 3 || !parse_int(w[2], n, overflow) || n < 0)
                 return fail(at_line(line) + "bad element line");
+            for (const PlyElement& e : elements)
+                if (e.name == w[1] && (e.name == "vertex" || e.name == "face"))
+                    return fail(at_line(line) + "a second " + e.name + " element");
             elements.push_back({std::string(w[1]), overflow ? std::numeric_limits<uint64_t>::max() : uint64_t(n), {}});
         }
         else if (w[0] == "property")
@@ -733,6 +788,7 @@ GuardResult guard_ply(std::string_view s)
             if (elements.empty())
                 return fail(at_line(line) + "property before any element");
             PlyProperty p;
+            p.line = line;
             if (w.size() == 5 && w[1] == "list")
             {
                 p.count_type = ply_type(w[2]);
@@ -740,6 +796,10 @@ GuardResult guard_ply(std::string_view s)
                 p.name = std::string(w[4]);
                 if (p.count_type == PlyType::none || ply_is_float(p.count_type) || p.type == PlyType::none)
                     return fail(at_line(line) + "bad list property types");
+                // The only list count types OpenMesh's PLY reader knows.
+                if (w[2] != "uint8" && w[2] != "uint16" && w[2] != "uchar" && w[2] != "int")
+                    return fail(at_line(line) + "list count type " + quote(w[2]) +
+                                " (OpenMesh reads uint8, uint16, uchar and int)");
             }
             else if (w.size() == 3)
             {
@@ -761,6 +821,57 @@ GuardResult guard_ply(std::string_view s)
         return fail("the header has no format line");
     r.binary = format != 0;
     const bool be = format == 2;
+    if (r.binary)
+    {
+        // OpenMesh seeks to 12 bytes past where its stream stood before "end_header" (14 after a
+        // "\r\n"), assuming exactly "\nend_header\n". A comment or trailing blanks just before it,
+        // or blanks after it, would shift every binary value.
+        const bool crlf = s.substr(stream_pos, 2) == "\r\n";
+        if (stream_pos + (crlf ? 14 : 12) != pos)
+            return fail(at_line(line) + "end_header not alone on its line right after the last property "
+                                        "(OpenMesh would misplace the binary data)");
+    }
+    // What OpenMesh reads of each element, property by property (PLYReader read_ascii and
+    // read_binary): anything it would misread is refused. It reads elements up to the face element.
+    size_t last_read = elements.size();
+    for (size_t i = 0; i < elements.size(); ++i)
+        if (elements[i].name == "face")
+            last_read = i + 1;
+    for (size_t i = 0; i < last_read; ++i)
+    {
+        const PlyElement& e = elements[i];
+        for (size_t k = 0; k < e.props.size(); ++k)
+        {
+            const PlyProperty& p = e.props[k];
+            const std::string at = at_line(p.line) + "property " + p.name + " of element " + e.name + ": ";
+            const bool list = p.count_type != PlyType::none;
+            if (e.name == "face" && list && (p.name == "vertex_indices" || p.name == "vertex_index"))
+            {
+                if (k > 0)
+                    return fail(at + "comes after other face properties (OpenMesh drops those)");
+                if (ply_is_float(p.type))
+                    return fail(at + "vertex indices of a floating-point type");
+                continue;
+            }
+            if (list && !(e.name == "face" && p.name == "texcoord"))
+                return fail(at + "a list OpenMesh reads as a single value");
+            if (!r.binary || list)
+                continue;
+            // Binary scalars: OpenMesh converts these names to float, or colours to integers, and
+            // reads nothing at all for a type it cannot convert.
+            const std::string& n = p.name;
+            const bool as_float = e.name == "vertex" && (n == "x" || n == "y" || n == "z" || n == "nx" || n == "ny" ||
+                                                         n == "nz" || n == "u" || n == "v" || n == "s" || n == "t");
+            const bool colour = n == "red" || n == "green" || n == "blue" || n == "alpha" ||
+                                (e.name == "vertex" && (n == "diffuse_red" || n == "diffuse_green" || n == "diffuse_blue"));
+            if (as_float && !ply_is_float(p.type))
+                return fail(at + "an integer type in binary PLY (OpenMesh reads only float or double here)");
+            if ((e.name == "vertex" || e.name == "face") && colour && p.type == PlyType::f64)
+                return fail(at + "a double colour in binary PLY (OpenMesh cannot read it)");
+            if (e.name == "face" && n == "texnumber" && ply_is_float(p.type))
+                return fail(at + "a floating-point texture number in binary PLY (OpenMesh cannot read it)");
+        }
+    }
 
     uint64_t nv = 0;
     bool have_faces = false;
@@ -992,9 +1103,29 @@ GuardResult guard_stl(std::string_view s)
 
 // ---------------------------------------------------------------------------------------------
 // OM: a 16-byte header (magic "OM", mesh type, version, then vertex, face and edge counts) and
-// chunks. OpenMesh's face topology loop has no end-of-file test, so the counts are bounded by the
-// file size first: a position is at least 12 bytes, a face 1, an edge 6.
+// chunks, each a 16-bit header (entity, type, dimension, scalar size, named or not) and its data.
+// Debian's OpenMesh is built with assertions on: a chunk whose dimension its reader does not
+// expect aborts the whole process, and a custom property chunk met before its elements exist
+// trips another assertion. Its face topology loop has no end-of-file test either. So the chunks
+// are walked here exactly as OpenMesh's reader will walk them, and anything it would assert on,
+// loop over past the end of the file, or misread is refused first.
 // ---------------------------------------------------------------------------------------------
+
+namespace
+{
+
+struct OmChunk
+{
+    unsigned name, entity, type, is_float, dim, bits;
+};
+
+OmChunk om_chunk(uint16_t v)
+{
+    // Bit offsets from OMFormat::Chunk (OFF_NAME .. OFF_BITS).
+    return {(v >> 1) & 1u, (v >> 2) & 7u, (v >> 5) & 15u, (v >> 10) & 1u, (v >> 11) & 7u, (v >> 14) & 3u};
+}
+
+} // namespace
 
 GuardResult guard_om(std::string_view s)
 {
@@ -1002,14 +1133,169 @@ GuardResult guard_om(std::string_view s)
     r.binary = true;
     if (s.size() < 16 || s[0] != 'O' || s[1] != 'M' || (s[2] != 'T' && s[2] != 'Q' && s[2] != 'P'))
         return fail("not an OpenMesh OM file (bad magic)");
-    uint64_t nv = load<uint32_t>(s.data() + 4, false);
-    uint64_t nf = load<uint32_t>(s.data() + 8, false);
-    uint64_t ne = load<uint32_t>(s.data() + 12, false);
-    if (nv > max_count || nf > max_count || nv * 12 + nf + ne * 6 > s.size())
+    const char mesh_type = s[2];
+    const unsigned version = static_cast<unsigned char>(s[3]);
+    const unsigned major = (version >> 5) & 7u, minor = version & 31u;
+    if (version > ((2u << 5) | 2u))
+        return fail("OM format version " + str(uint64_t(major)) + "." + str(uint64_t(minor)) +
+                    " is newer than OpenMesh 9.0 reads (2.2)");
+    const bool v2 = major >= 2, custom_typed = version > ((2u << 5) | 1u);
+    const uint64_t nv = load<uint32_t>(s.data() + 4, false);
+    const uint64_t nf = load<uint32_t>(s.data() + 8, false);
+    const uint64_t ne = load<uint32_t>(s.data() + 12, false);
+    // A position takes at least 12 bytes, a face 1, an edge 6 (one byte per topology field).
+    if (nv > max_count || nf > max_count || ne > max_count || nv * 12 + nf + ne * 6 > s.size())
         return fail("header declares " + str(nv) + " vertices, " + str(nf) + " faces and " + str(ne) +
                     " edges, more than the file's " + str(uint64_t(s.size())) + " bytes can hold");
     r.vertices = nv;
     r.faces = nf;
+
+    bool have_positions = false, have_faces = false, have_halfedges = false;
+    uint64_t p = 16;
+    auto take = [&](uint64_t n) {
+        if (n > s.size() - p)
+            return false;
+        p += n;
+        return true;
+    };
+    while (s.size() - p >= 2) // OpenMesh stops at a lone trailing byte
+    {
+        const uint64_t at = p;
+        const OmChunk c = om_chunk(load<uint16_t>(s.data() + p, false));
+        p += 2;
+        const std::string where = "OM chunk at byte " + str(at) + ": ";
+        const std::string truncated = where + "the file ends inside it";
+        auto name = [&]() { // a property name: one length byte, then the characters
+            return p < s.size() && take(1 + uint64_t(static_cast<unsigned char>(s[p])));
+        };
+        if (c.name && !name())
+            return fail(truncated);
+        if (c.entity == 7)
+            break; // sentinel: OpenMesh stops reading here
+        uint64_t count;
+        switch (c.entity)
+        {
+        case 0: count = nv; break;
+        case 1: count = 1; break;
+        case 2: count = nf; break;
+        case 4: count = ne; break;
+        case 6: count = 2 * ne; break;
+        default: return fail(where + "unknown element kind " + str(uint64_t(c.entity)));
+        }
+        const uint64_t dims = c.dim + 1u;
+        const uint64_t int_size = uint64_t(1) << c.bits;
+        const bool float32 = c.bits == 0, float64 = c.bits == 1;
+        auto need_dims = [&](uint64_t want, const char* what) {
+            if (dims == want)
+                return std::string();
+            return where + what + " with " + str(dims) + " components (OpenMesh asserts " + str(want) + ")";
+        };
+        std::string bad;
+        uint64_t size = 0;
+        if (c.type == 6) // custom property: [type name], a 32-bit block size, the block
+        {
+            const bool ready = c.entity == 1 || (c.entity == 0 && (have_positions || nv == 0)) ||
+                               (c.entity == 2 && (have_faces || nf == 0)) ||
+                               ((c.entity == 4 || c.entity == 6) && (have_halfedges || ne == 0));
+            if (!ready)
+                return fail(where + "custom property before its elements (OpenMesh would assert)");
+            if (custom_typed && !name())
+                return fail(truncated);
+            if (s.size() - p < 4)
+                return fail(truncated);
+            size = load<uint32_t>(s.data() + p, false);
+            p += 4;
+        }
+        else if (c.entity == 0 && c.type == 0) // positions
+        {
+            if (have_positions)
+                return fail(where + "a second position chunk");
+            have_positions = true;
+            if (!float32 && !float64)
+                return fail(where + "positions of an unknown scalar size");
+            bad = need_dims(3, "positions");
+            size = count * 3 * (float32 ? 4 : 8);
+        }
+        else if ((c.entity == 0 || c.entity == 2) && c.type == 1) // normals
+        {
+            bad = need_dims(3, "normals");
+            if (!float32 && !float64)
+            {
+                if (count > 0)
+                    return fail(where + "normals of an unknown scalar size");
+            }
+            else
+                size = count * 3 * (float32 ? 4 : 8);
+        }
+        else if (c.entity == 0 && c.type == 2)
+        {
+            bad = need_dims(2, "texture coordinates");
+            size = count * 8;
+        }
+        else if ((c.entity == 0 || c.entity == 2) && c.type == 4)
+        {
+            bad = need_dims(3, "colours");
+            size = count * 3;
+        }
+        else if (c.type == 3 && c.entity != 1)
+        {
+            bad = need_dims(1, "status flags");
+            size = count * 4;
+        }
+        else if (c.entity == 0 && c.type == 7)
+            size = count * int_size;
+        else if (c.entity == 2 && c.type == 7) // faces
+        {
+            if (have_faces)
+                return fail(where + "a second face topology chunk");
+            have_faces = true;
+            if (v2)
+                size = count * int_size;
+            else
+            {
+                // Before 2.0 faces list their vertices: 3 or 4 each, or a 16-bit count for 'P'.
+                const uint64_t start = p;
+                for (uint64_t f = 0; f < nf; ++f)
+                {
+                    uint64_t k = mesh_type == 'T' ? 3 : mesh_type == 'Q' ? 4 : 0;
+                    if (mesh_type == 'P')
+                    {
+                        if (s.size() - p < 2)
+                            return fail(truncated);
+                        k = load<uint16_t>(s.data() + p, false);
+                        p += 2;
+                    }
+                    if (!take(k * int_size))
+                        return fail(truncated);
+                }
+                size = 0;
+                (void)start;
+            }
+        }
+        else if (c.entity == 6 && c.type == 7) // halfedges: next, to-vertex, face for both halves
+        {
+            if (have_halfedges)
+                return fail(where + "a second halfedge topology chunk");
+            have_halfedges = true;
+            size = ne * 6 * int_size;
+        }
+        else
+        {
+            // OpenMesh skips a chunk it does not know by its computed size (OMFormat::scalar_size).
+            const uint64_t scalar = c.is_float ? (uint64_t(1) << c.bits) : (uint64_t(4) << c.bits);
+            size = count * dims * scalar;
+        }
+        if (!bad.empty())
+            return fail(bad);
+        if (!take(size))
+            return fail(truncated);
+    }
+    if (!have_positions && nv > 0)
+        return fail("no vertex positions in the OM file");
+    if (!have_faces && nf > 0)
+        return fail("no face topology in the OM file");
+    if (v2 && nf > 0 && !have_halfedges)
+        return fail("no halfedge topology in the OM file");
     return r;
 }
 

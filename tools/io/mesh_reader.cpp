@@ -230,39 +230,69 @@ size_t PropertySink::n_halfedges() const { return owner_.he_from.size(); }
 size_t PropertySink::n_edges() const { return owner_.he_from.size() / 2; }
 size_t PropertySink::n_faces() const { return owner_.face_count(); }
 
-// OpenMesh reports through its omerr/omlog/omout streams (by default to the console). During a
-// read they are redirected here, so the console stays clean and a failure can quote the reason.
+// OpenMesh reports through its omerr/omlog/omout streams, by default to the console. They are
+// connected once, for good, to taps of ours: while a read is in progress a tap keeps the text
+// (capped: a reader gone astray can log without end), otherwise it forwards to the console the
+// stream used before. (Connecting and disconnecting per read would leak: OpenMesh's mostream
+// never frees a disconnected target.)
+class LogTap final : public std::streambuf
+{
+public:
+    std::vector<std::ostream*> consoles;
+    std::string* capture = nullptr;
+
+protected:
+    int_type overflow(int_type c) override
+    {
+        if (!traits_type::eq_int_type(c, traits_type::eof()))
+        {
+            const char ch = traits_type::to_char_type(c);
+            xsputn(&ch, 1);
+        }
+        return traits_type::not_eof(c);
+    }
+    std::streamsize xsputn(const char* text, std::streamsize n) override
+    {
+        if (capture)
+        {
+            constexpr size_t cap = 4096;
+            if (capture->size() < cap)
+                capture->append(text, std::min(size_t(n), cap - capture->size()));
+        }
+        else
+            for (std::ostream* o : consoles)
+                o->write(text, n);
+        return n;
+    }
+};
+
 class LogCapture
 {
 public:
     LogCapture()
     {
-        for (size_t i = 0; i < 3; ++i)
-            for (size_t j = 0; j < 3; ++j)
-                detached_[i][j] = stream(i).disconnect(*console(j));
-        for (size_t i = 0; i < 3; ++i)
-            stream(i).connect(text_);
+        static Taps* taps = install(); // never destroyed: OpenMesh's streams may write at exit
+        taps_ = taps;
+        for (LogTap& t : taps_->buf)
+            t.capture = &text_;
     }
     ~LogCapture()
     {
         for (size_t i = 0; i < 3; ++i)
         {
             stream(i).flush();
-            stream(i).disconnect(text_);
-            for (size_t j = 0; j < 3; ++j)
-                if (detached_[i][j])
-                    stream(i).connect(*console(j));
+            taps_->buf[i].capture = nullptr;
         }
     }
     LogCapture(const LogCapture&) = delete;
     LogCapture& operator=(const LogCapture&) = delete;
 
-    // The first non-empty line OpenMesh wrote, or "".
+    // The first non-empty line OpenMesh wrote during the read, or "".
     std::string first_line()
     {
         for (size_t i = 0; i < 3; ++i)
             stream(i).flush();
-        std::istringstream in(text_.str());
+        std::istringstream in(text_);
         std::string line;
         while (std::getline(in, line))
         {
@@ -275,11 +305,27 @@ public:
     }
 
 private:
+    struct Taps
+    {
+        LogTap buf[3];
+        std::ostream out[3] = {std::ostream(&buf[0]), std::ostream(&buf[1]), std::ostream(&buf[2])};
+    };
+    static Taps* install()
+    {
+        Taps* t = new Taps;
+        for (size_t i = 0; i < 3; ++i)
+        {
+            for (std::ostream* console : {&std::cerr, &std::clog, &std::cout})
+                if (stream(i).disconnect(*console))
+                    t->buf[i].consoles.push_back(console);
+            stream(i).connect(t->out[i]);
+        }
+        return t;
+    }
     static om::mostream& stream(size_t i) { return i == 0 ? ::omerr() : i == 1 ? ::omlog() : ::omout(); }
-    static std::ostream* console(size_t j) { return j == 0 ? &std::cerr : j == 1 ? &std::clog : &std::cout; }
 
-    std::ostringstream text_;
-    bool detached_[3][3] = {};
+    Taps* taps_ = nullptr;
+    std::string text_;
 };
 
 bool format_of(const std::string& filename, MeshFormat& format, std::string& ext)
