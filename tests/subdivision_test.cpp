@@ -40,6 +40,29 @@ PolyMesh bundled(const std::string& name)
     return std::move(r.mesh);
 }
 
+// The connectivity of one refined level (all quads from level 1 on).
+QuadMesh level_mesh(const subdiv::Level& level)
+{
+    QuadMesh mesh;
+    const Diagnostic d = build_quad_mesh(level.num_vertices, std::span<const uint32_t>(level.indices), mesh);
+    INFO("level " << level.level << ": " << d.message());
+    REQUIRE(d.ok());
+    return mesh;
+}
+
+// The cage refined to `levels` levels in one OpenSubdiv call.
+subdiv::Hierarchy refined(const PolyMesh& cage, uint32_t levels, bool allow_non_manifold = false)
+{
+    subdiv::RefineOptions ro;
+    ro.levels = levels;
+    ro.allow_non_manifold = allow_non_manifold;
+    subdiv::Hierarchy h;
+    const std::string e = subdiv::refine_uniform(cage, ro, h);
+    INFO(e);
+    REQUIRE(e.empty());
+    return h;
+}
+
 bool all_quads(const PolyMesh& m)
 {
     return std::all_of(m.face_sizes.begin(), m.face_sizes.end(), [](uint32_t n) { return n == 4; });
@@ -108,13 +131,7 @@ void check_strip_of(const QuadMesh& mesh, const LevelSplit& s, const std::string
 void check_pipeline(const Case& c, uint32_t levels)
 {
     INFO(c.name);
-    subdiv::RefineOptions ro;
-    ro.levels = levels;
-    ro.allow_non_manifold = c.allow_non_manifold;
-    subdiv::Hierarchy h;
-    const std::string e = subdiv::refine_uniform(c.cage, ro, h);
-    INFO(e);
-    REQUIRE(e.empty());
+    const subdiv::Hierarchy h = refined(c.cage, levels, c.allow_non_manifold);
     REQUIRE(h.levels.size() == levels + 1);
 
     const bool quad_cage = all_quads(c.cage);
@@ -131,10 +148,7 @@ void check_pipeline(const Case& c, uint32_t levels)
         // Face counts: F 4^L for a quad cage, sum(sizes) 4^(L-1) otherwise.
         const uint64_t expected = quad_cage ? uint64_t(c.cage.num_faces()) << (2 * l) : corners << (2 * (l - 1));
         CHECK(level.num_faces() == expected);
-        QuadMesh mesh;
-        const Diagnostic d = build_quad_mesh(level.num_vertices, std::span<const uint32_t>(level.indices), mesh);
-        INFO("level " << l << ": " << d.message());
-        REQUIRE(d.ok());
+        QuadMesh mesh = level_mesh(level);
         const bool base = l == (quad_cage ? 0u : 1u);
         for (FineStrategy s : fine_strategies())
         {
@@ -239,19 +253,14 @@ TEST_CASE("subdivision: the fine level field is the coarse one doubled", "[subdi
     for (const Case& c : generated_cases())
     {
         INFO(c.name);
-        subdiv::RefineOptions ro;
-        ro.levels = 3;
-        ro.allow_non_manifold = c.allow_non_manifold;
-        subdiv::Hierarchy h;
-        REQUIRE(subdiv::refine_uniform(c.cage, ro, h).empty());
+        const subdiv::Hierarchy h = refined(c.cage, 3, c.allow_non_manifold);
         const uint32_t source = c.cage.num_vertices() / 2; // any coarse vertex keeps its index
         QuadMesh coarse = test::quad_mesh({h.levels[0].positions, std::vector<uint32_t>(c.cage.num_faces(), 4),
                                            h.levels[0].indices});
         std::vector<uint32_t> field = vertex_levels(coarse, source);
         for (uint32_t l = 1; l <= 3; ++l)
         {
-            QuadMesh fine;
-            REQUIRE(build_quad_mesh(h.levels[l].num_vertices, std::span<const uint32_t>(h.levels[l].indices), fine).ok());
+            const QuadMesh fine = level_mesh(h.levels[l]);
             const std::vector<uint32_t> nested = nested_field(fine, field);
             field = vertex_levels(fine, source);
             CHECK(nested == field);
@@ -264,17 +273,12 @@ TEST_CASE("subdivision: fine connectivity derived from the coarse level", "[subd
     for (const Case& c : generated_cases())
     {
         INFO(c.name);
-        subdiv::RefineOptions ro;
-        ro.levels = 2;
-        ro.allow_non_manifold = c.allow_non_manifold;
-        subdiv::Hierarchy h;
-        REQUIRE(subdiv::refine_uniform(c.cage, ro, h).empty());
+        const subdiv::Hierarchy h = refined(c.cage, 2, c.allow_non_manifold);
         QuadMesh coarse = test::quad_mesh(c.cage);
         for (uint32_t l = 1; l <= 2; ++l)
         {
             const subdiv::Level& level = h.levels[l];
-            QuadMesh built, derived;
-            REQUIRE(build_quad_mesh(level.num_vertices, std::span<const uint32_t>(level.indices), built).ok());
+            QuadMesh built = level_mesh(level), derived;
             REQUIRE(refine_connectivity(coarse, std::vector<uint32_t>(level.indices), level.num_vertices, derived));
             CHECK(derived.corners == built.corners);
             CHECK(derived.twin == built.twin);
@@ -305,16 +309,12 @@ TEST_CASE("subdivision: fine connectivity derived from the coarse level", "[subd
 TEST_CASE("subdivision: parallel is not local, hier is", "[subdivision]")
 {
     // Cube level 1 as the cage, levels 1-3: 6144 faces at the end.
-    subdiv::RefineOptions ro;
-    ro.levels = 3;
-    subdiv::Hierarchy h;
-    REQUIRE(subdiv::refine_uniform(make_cube(1), ro, h).empty());
+    const subdiv::Hierarchy h = refined(make_cube(1), 3);
     std::map<FineStrategy, std::vector<uint8_t>> bits;
     std::map<FineStrategy, LevelOptions> options;
     for (uint32_t l = 0; l <= 3; ++l)
     {
-        QuadMesh mesh;
-        REQUIRE(build_quad_mesh(h.levels[l].num_vertices, std::span<const uint32_t>(h.levels[l].indices), mesh).ok());
+        const QuadMesh mesh = level_mesh(h.levels[l]);
         for (FineStrategy s : {FineStrategy::parallel, FineStrategy::orthogonal, FineStrategy::hier})
         {
             LevelSplit split = l == 0 ? split_base_level(mesh, s, options[s]) : split_fine_level(mesh, bits[s], s, options[s]);
@@ -346,13 +346,9 @@ TEST_CASE("subdivision: pass span counts four fine triangles per coarse triangle
     // kept inherited diagonals those four lie inside it: they use only the coarse triangle's
     // corners, the face point, and edge points of its two sides.
     const PolyMesh cage = make_torus(4, 4);
-    subdiv::RefineOptions ro;
-    ro.levels = 1;
-    subdiv::Hierarchy h;
-    REQUIRE(subdiv::refine_uniform(cage, ro, h).empty());
+    const subdiv::Hierarchy h = refined(cage, 1);
     const QuadMesh coarse = test::quad_mesh(cage);
-    QuadMesh fine;
-    REQUIRE(build_quad_mesh(h.levels[1].num_vertices, std::span<const uint32_t>(h.levels[1].indices), fine).ok());
+    const QuadMesh fine = level_mesh(h.levels[1]);
     const std::vector<uint8_t> cb = test::random_bits(coarse.num_faces(), 7);
     for (FineStrategy s : {FineStrategy::parallel, FineStrategy::orthogonal})
     {

@@ -224,8 +224,9 @@ LevelSplit hier_fine_split(const QuadMesh& fine, std::span<const uint8_t> coarse
         }
         best_misses = std::min(best_misses, misses);
         uint32_t kept = 0;
-        for (uint32_t c = 0; c < fine.num_faces(); ++c)
-            kept += is_inherited_child(c, coarse_bits) && bits[c] == coarse_bits[c >> 2];
+        if (widths.size() > 1)
+            for (uint32_t c = 0; c < fine.num_faces(); ++c)
+                kept += is_inherited_child(c, coarse_bits) && bits[c] == coarse_bits[c >> 2];
         candidates.push_back({w, misses, kept, std::move(bits)});
     }
     const Candidate* pick = nullptr;

@@ -163,8 +163,8 @@ LevelSplit split_fine_level(const QuadMesh& fine, std::span<const uint8_t> coars
         break;
     }
     case FineStrategy::hier:
-        out = detail::hier_fine_split(fine, coarse_bits, options.plan, options.cache_size);
-        break;
+        // steer_inherited has counted the inheritance already.
+        return detail::hier_fine_split(fine, coarse_bits, options.plan, options.cache_size);
     }
     count_inheritance(out, coarse_bits);
     return out;
