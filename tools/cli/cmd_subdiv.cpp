@@ -95,9 +95,33 @@ std::string file_name(const std::string& dir, uint32_t level, const char* strate
     return (std::filesystem::path(dir) / (name + ext)).string();
 }
 
+// The files a run has written. A run that fails part-way removes them again (and the output
+// directory if it made it), so a failure leaves no output behind, as for a single atomic file.
+struct OutputLog
+{
+    std::vector<std::string> files;
+    std::string created_dir;
+    bool committed = false;
+
+    void write(const std::string& path, const std::string& content, const std::string& input)
+    {
+        write_output(path, content, input);
+        files.push_back(path);
+    }
+    ~OutputLog()
+    {
+        if (committed) return;
+        std::error_code ec;
+        for (const std::string& f : files)
+            std::filesystem::remove(f, ec);
+        if (!created_dir.empty() && std::filesystem::is_empty(created_dir, ec)) std::filesystem::remove(created_dir, ec);
+    }
+};
+
 int run_subdiv(const SubdivOptions& o)
 {
     Timer total;
+    OutputLog log;
     std::vector<FineStrategy> strategies;
     if (o.fine == "all")
         strategies.assign(fine_strategies().begin(), fine_strategies().end());
@@ -127,6 +151,7 @@ int run_subdiv(const SubdivOptions& o)
     if (!o.out_dir.empty())
     {
         std::error_code ec;
+        if (!std::filesystem::exists(o.out_dir, ec)) log.created_dir = o.out_dir;
         std::filesystem::create_directories(o.out_dir, ec);
         if (ec) throw Error(exit_output, o.out_dir + ": cannot create the directory (" + ec.message() + ")");
     }
@@ -175,7 +200,7 @@ int run_subdiv(const SubdivOptions& o)
         }
         const bool quads = std::all_of(cage.face_sizes.begin(), cage.face_sizes.end(), [](uint32_t n) { return n == 4; });
         if (!o.out_dir.empty())
-            write_output(file_name(o.out_dir, level, nullptr, ".obj"),
+            log.write(file_name(o.out_dir, level, nullptr, ".obj"),
                          io::obj_text(cage.positions, cage.face_sizes, cage.indices), o.input);
         if (!quads || o.refine_only)
         {
@@ -226,9 +251,9 @@ int run_subdiv(const SubdivOptions& o)
             const char* tag = tagged ? fine_strategy_name(t.strategy) : nullptr;
             if (!o.out_dir.empty())
             {
-                write_output(file_name(o.out_dir, level, tag, ".tris.obj"),
+                log.write(file_name(o.out_dir, level, tag, ".tris.obj"),
                              io::obj_text(cage.positions, {}, strip.triangles, 3), o.input);
-                write_output(file_name(o.out_dir, level, tag, ".strip"), io::format_strip(to_strip_file(strip)),
+                log.write(file_name(o.out_dir, level, tag, ".strip"), io::format_strip(to_strip_file(strip)),
                              o.input);
             }
             nlohmann::json j = level_json(level, mesh.num_faces(), t, s, strip, span, refine_ms, refine_total_ms,
@@ -262,6 +287,7 @@ int run_subdiv(const SubdivOptions& o)
         }
     }
     gltf.write({{"input", o.input}, {"fine", o.fine}, {"cache_size", o.cache_size}});
+    log.committed = true;
     if (o.json)
     {
         nlohmann::json j;
