@@ -48,17 +48,10 @@ double mean(const std::vector<double>& v)
     return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
 }
 
-template <class F>
-double time_ms(F&& f)
-{
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 PolyMesh load(const std::string& spec)
 {
-    auto nums = [&](size_t from) {
+    auto nums = [&](size_t from)
+    {
         std::vector<uint32_t> v;
         std::stringstream ss(spec.substr(from));
         std::string part;
@@ -66,10 +59,22 @@ PolyMesh load(const std::string& spec)
             v.push_back(uint32_t(std::stoul(part)));
         return v;
     };
-    if (spec.rfind("torus:", 0) == 0) { auto v = nums(6); return make_torus(v.at(0), v.at(1)); }
+    if (spec.rfind("torus:", 0) == 0)
+    {
+        auto v = nums(6);
+        return make_torus(v.at(0), v.at(1));
+    }
     if (spec.rfind("cube:", 0) == 0) return make_cube(nums(5).at(0));
-    if (spec.rfind("klein:", 0) == 0) { auto v = nums(6); return make_klein(v.at(0), v.at(1)); }
-    if (spec.rfind("genus:", 0) == 0) { auto v = nums(6); return make_genus(v.at(0), v.size() > 1 ? v[1] : 1); }
+    if (spec.rfind("klein:", 0) == 0)
+    {
+        auto v = nums(6);
+        return make_klein(v.at(0), v.at(1));
+    }
+    if (spec.rfind("genus:", 0) == 0)
+    {
+        auto v = nums(6);
+        return make_genus(v.at(0), v.size() > 1 ? v[1] : 1);
+    }
     io::ReadResult r = io::read_mesh(spec);
     if (!r.ok) throw std::runtime_error(r.message);
     return std::move(r.mesh);
@@ -90,7 +95,8 @@ struct OurStrategy
 std::vector<OurStrategy> our_strategies()
 {
     std::vector<OurStrategy> s;
-    auto add = [&](std::string label, std::string name, Traversal t = Traversal::spiral, uint32_t k = 16) {
+    auto add = [&](std::string label, std::string name, Traversal t = Traversal::spiral, uint32_t k = 16)
+    {
         StrategyOptions o;
         o.name = std::move(name);
         o.traversal = t;
@@ -117,10 +123,13 @@ OrderResult run_ours(const QuadMesh& mesh, const OurStrategy& s, unsigned reps)
     StrategyResult res;
     Strip strip;
     for (unsigned i = 0; i < reps; ++i)
-        r.ms.push_back(time_ms([&] {
-            res = run_strategy(mesh, s.options);
-            if (!extract_strip(mesh, res.bits, strip)) throw std::logic_error(s.label + ": not a single cycle");
-        }));
+        timed(r.ms, r.cpu_ms,
+              [&]
+              {
+                  res = run_strategy(mesh, s.options);
+                  if (!extract_strip(mesh, res.bits, strip))
+                      throw std::logic_error(s.label + ": not a single cycle");
+              });
     const std::string problem = verify_strip(mesh, strip.generalized, strip.swaps, strip.gl, strip.closed);
     if (!problem.empty()) throw std::logic_error(s.label + ": " + problem);
     measure_acmr(strip.triangles, mesh.num_vertices, r.acmr);
@@ -193,6 +202,7 @@ struct Throughput
 {
     uint32_t triangles = 0;
     std::vector<double> connectivity, split_default, split_random, strip;
+    std::vector<double> cpu_connectivity, cpu_split_default, cpu_split_random, cpu_strip; // thread CPU ms
 };
 
 Throughput measure_throughput(unsigned reps)
@@ -203,15 +213,16 @@ Throughput measure_throughput(unsigned reps)
     for (unsigned i = 0; i < reps; ++i)
     {
         QuadMesh mesh;
-        t.connectivity.push_back(time_ms([&] { build_quad_mesh(poly.num_vertices(), poly.face_sizes, poly.indices, mesh); }));
+        timed(t.connectivity, t.cpu_connectivity,
+              [&] { build_quad_mesh(poly.num_vertices(), poly.face_sizes, poly.indices, mesh); });
         StrategyResult res;
         StrategyOptions o;
-        t.split_default.push_back(time_ms([&] { res = run_strategy(mesh, o); }));
+        timed(t.split_default, t.cpu_split_default, [&] { res = run_strategy(mesh, o); });
         o.name = "random";
         StrategyResult rnd;
-        t.split_random.push_back(time_ms([&] { rnd = run_strategy(mesh, o); }));
+        timed(t.split_random, t.cpu_split_random, [&] { rnd = run_strategy(mesh, o); });
         Strip s;
-        t.strip.push_back(time_ms([&] { extract_strip(mesh, res.bits, s); }));
+        timed(t.strip, t.cpu_strip, [&] { extract_strip(mesh, res.bits, s); });
     }
     return t;
 }
@@ -237,7 +248,8 @@ std::vector<std::string> default_meshes(const std::string& models_dir, bool quic
 BenchOutput run_bench(const BenchConfig& config)
 {
     const unsigned reps = std::max(1u, config.quick ? 1u : config.reps);
-    const std::vector<std::string> specs = config.meshes.empty() ? default_meshes(config.models_dir, config.quick) : config.meshes;
+    const std::vector<std::string> specs =
+        config.meshes.empty() ? default_meshes(config.models_dir, config.quick) : config.meshes;
     std::vector<MeshEntry> meshes;
     for (const std::string& spec : specs)
     {
@@ -267,11 +279,12 @@ BenchOutput run_bench(const BenchConfig& config)
         order_names.push_back(r.order);
     struct Agg
     {
-        double acmr[3] = {0, 0, 0}, idx = 0, swaps = 0, mtri = 0;
+        double acmr[3] = {0, 0, 0}, idx = 0, swaps = 0, mtri = 0, mtri_cpu = 0;
         uint64_t flips = 0;
         size_t n = 0;
     };
-    auto find = [](const MeshEntry& e, const std::string& name) -> const OrderResult* {
+    auto find = [](const MeshEntry& e, const std::string& name) -> const OrderResult*
+    {
         for (const OrderResult& r : e.orders)
             if (r.order == name && r.available) return &r;
         return nullptr;
@@ -287,6 +300,7 @@ BenchOutput run_bench(const BenchConfig& config)
                 agg[i].swaps += r->swaps_per_triangle;
                 agg[i].flips += r->flips;
                 agg[i].mtri += 2.0 * e->mesh.num_faces() / median(r->ms) / 1e3;
+                agg[i].mtri_cpu += 2.0 * e->mesh.num_faces() / median(r->cpu_ms) / 1e3;
                 ++agg[i].n;
             }
     for (Agg& a : agg)
@@ -294,10 +308,12 @@ BenchOutput run_bench(const BenchConfig& config)
         {
             for (double& x : a.acmr)
                 x /= double(a.n);
-            a.idx /= double(a.n), a.swaps /= double(a.n), a.mtri /= double(a.n);
+            a.idx /= double(a.n), a.swaps /= double(a.n), a.mtri /= double(a.n), a.mtri_cpu /= double(a.n);
         }
-    auto agg_of = [&](const std::string& name) -> const Agg& {
-        const size_t i = size_t(std::find(order_names.begin(), order_names.end(), name) - order_names.begin());
+    auto agg_of = [&](const std::string& name) -> const Agg&
+    {
+        const size_t i =
+            size_t(std::find(order_names.begin(), order_names.end(), name) - order_names.begin());
         return agg.at(i);
     };
 
@@ -324,12 +340,14 @@ BenchOutput run_bench(const BenchConfig& config)
         size_t wins = 0;
         for (const MeshEntry* e : large)
             wins += find(*e, ours)->acmr[k] <= find(*e, peer)->acmr[k];
-        targets.push_back({"`cache` at K=" + std::to_string(ks[k]) + ": ACMR_K <= optimizeVertexCacheFifo(K) on >= 80% of meshes",
+        targets.push_back({"`cache` at K=" + std::to_string(ks[k]) +
+                               ": ACMR_K <= optimizeVertexCacheFifo(K) on >= 80% of meshes",
                            std::to_string(wins) + " of " + std::to_string(large.size()),
                            wins * 5 >= large.size() * 4});
         const double avg = agg_of(ours).acmr[k];
-        targets.push_back({"`cache` at K=" + std::to_string(ks[k]) + ": average ACMR_K <= " + fmt(cache_avg_target[k], 3),
-                           fmt(avg) + " (meshopt Fifo: " + fmt(agg_of(peer).acmr[k]) + ")", avg <= cache_avg_target[k]});
+        targets.push_back(
+            {"`cache` at K=" + std::to_string(ks[k]) + ": average ACMR_K <= " + fmt(cache_avg_target[k], 3),
+             fmt(avg) + " (meshopt Fifo: " + fmt(agg_of(peer).acmr[k]) + ")", avg <= cache_avg_target[k]});
     }
     {
         const Agg& d = agg_of("default (bands)");
@@ -343,8 +361,8 @@ BenchOutput run_bench(const BenchConfig& config)
         const Agg& s = agg_of("short");
         targets.push_back({"`short`: averages <= 1.25 GL indices/triangle at ACMR16 <= 0.66",
                            fmt(s.idx) + " indices at " + fmt(s.acmr[0]), s.idx <= 1.25 && s.acmr[0] <= 0.66});
-        targets.push_back({"`short` goal: 1.10 indices/triangle at ACMR16 0.66", fmt(s.idx) + " at " + fmt(s.acmr[0]),
-                           s.idx <= 1.10 && s.acmr[0] <= 0.66});
+        targets.push_back({"`short` goal: 1.10 indices/triangle at ACMR16 0.66",
+                           fmt(s.idx) + " at " + fmt(s.acmr[0]), s.idx <= 1.10 && s.acmr[0] <= 0.66});
     }
     {
         bool zero = true, within = true;
@@ -354,7 +372,8 @@ BenchOutput run_bench(const BenchConfig& config)
             {
                 if (!r.strip || r.order == "random") continue;
                 within = within && r.flips <= e.min_flip_set && !r.fell_back;
-                const bool band = r.order.rfind("default", 0) == 0 || r.order.rfind("cache", 0) == 0 || r.order == "short";
+                const bool band =
+                    r.order.rfind("default", 0) == 0 || r.order.rfind("cache", 0) == 0 || r.order == "short";
                 if (band && e.two_colorable) zero = zero && r.flips == 0;
             }
         for (const MeshEntry& e : meshes)
@@ -364,19 +383,41 @@ BenchOutput run_bench(const BenchConfig& config)
         targets.push_back({"flips: only in S, at most C+F-V (every forest-based strategy, no fallback)",
                            std::to_string(meshes.size()) + " meshes", within});
     }
-    double cache_mtri = 0;
+    // Speed targets in thread CPU time (the work itself), wall time beside it: on this shared
+    // machine wall time also counts the other processes' turns on the core.
+    std::string cache_speed;
+    bool cache_fast = false;
     for (const MeshEntry& e : meshes)
         if (e.name == "torus:1000:1000")
-            cache_mtri = 2.0 * e.mesh.num_faces() / median(find(e, "cache k=16")->ms) / 1e3;
-    if (cache_mtri > 0)
-        targets.push_back({"speed: `cache` >= 5 M triangles/s (1000 x 1000 torus, strategy + split + strip)",
-                           fmt(cache_mtri, 1) + " M triangles/s", cache_mtri >= 5});
+        {
+            cache_fast = true;
+            std::string wall;
+            for (uint32_t k : {16u, 32u, 64u})
+            {
+                const OrderResult* r = find(e, "cache k=" + std::to_string(k));
+                const double cpu = 2.0 * e.mesh.num_faces() / median(r->cpu_ms) / 1e3;
+                cache_fast = cache_fast && cpu >= 5;
+                cache_speed += (k == 16 ? "" : " / ") + fmt(cpu, 1);
+                wall += (k == 16 ? "" : " / ") + fmt(2.0 * e.mesh.num_faces() / median(r->ms) / 1e3, 1);
+            }
+            cache_speed = "k=16 / 32 / 64: " + cache_speed + " M triangles/s CPU (wall: " + wall + ")";
+        }
+    if (!cache_speed.empty())
+        targets.push_back(
+            {"speed: `cache` >= 5 M triangles/s (1000 x 1000 torus, strategy + split + strip, every k)",
+             cache_speed, cache_fast});
     const double core_ms = median(tp.connectivity) + median(tp.split_default) + median(tp.strip);
     const double core_random_ms = median(tp.connectivity) + median(tp.split_random) + median(tp.strip);
-    targets.push_back({"speed: `strip` connectivity + split + strip >= 30 M triangles/s (1000 x 1000 torus, default strategy)",
-                       fmt(tp.triangles / core_ms / 1e3, 1) + " M triangles/s (random diagonals: " +
+    const double core_cpu = median(tp.cpu_connectivity) + median(tp.cpu_split_default) + median(tp.cpu_strip);
+    const double core_random_cpu =
+        median(tp.cpu_connectivity) + median(tp.cpu_split_random) + median(tp.cpu_strip);
+    targets.push_back({"speed: `strip` connectivity + split + strip >= 30 M triangles/s (1000 x 1000 torus, "
+                       "default strategy)",
+                       fmt(tp.triangles / core_cpu / 1e3, 1) + " M triangles/s CPU (random diagonals: " +
+                           fmt(tp.triangles / core_random_cpu / 1e3, 1) +
+                           "; wall: " + fmt(tp.triangles / core_ms / 1e3, 1) + ", random " +
                            fmt(tp.triangles / core_random_ms / 1e3, 1) + ")",
-                       tp.triangles / core_ms / 1e3 >= 30});
+                       tp.triangles / core_cpu / 1e3 >= 30});
 
     // ---- Markdown ----
     std::ostringstream md;
@@ -391,53 +432,64 @@ BenchOutput run_bench(const BenchConfig& config)
        << crosschecks_done() << " comparisons, all equal)"
        << "\n- peers run on the (v0,v2) triangulation of the quads, in this process\n\n";
     md << "## Averages over the " << large.size() << " meshes with 2,000 faces or more\n\n"
-       << "| order | ACMR 16 | ACMR 32 | ACMR 64 | indices/tri | swaps/tri | flips (sum) | M tri/s (mean of medians) |\n"
-       << "|---|---|---|---|---|---|---|---|\n";
+       << "| order | ACMR 16 | ACMR 32 | ACMR 64 | indices/tri | swaps/tri | flips (sum) | M tri/s wall "
+          "(mean of medians) | M tri/s CPU |\n"
+       << "|---|---|---|---|---|---|---|---|---|\n";
     for (size_t i = 0; i < order_names.size(); ++i)
     {
         const Agg& a = agg[i];
         if (!a.n) continue;
         const bool ours = meshes[0].orders[i].strip;
-        md << "| " << order_names[i] << (a.n < large.size() ? " (" + std::to_string(a.n) + " meshes)" : "") << " | "
-           << fmt(a.acmr[0]) << " | " << fmt(a.acmr[1]) << " | " << fmt(a.acmr[2]) << " | " << fmt(a.idx) << " | "
-           << (ours ? fmt(a.swaps) : "-") << " | " << (ours ? std::to_string(a.flips) : "-") << " | " << fmt(a.mtri, 1)
+        md << "| " << order_names[i] << (a.n < large.size() ? " (" + std::to_string(a.n) + " meshes)" : "")
+           << " | " << fmt(a.acmr[0]) << " | " << fmt(a.acmr[1]) << " | " << fmt(a.acmr[2]) << " | "
+           << fmt(a.idx) << " | " << (ours ? fmt(a.swaps) : "-") << " | "
+           << (ours ? std::to_string(a.flips) : "-") << " | " << fmt(a.mtri, 1) << " | " << fmt(a.mtri_cpu, 1)
            << " |\n";
     }
     md << "\n## Targets (issue 3)\n\n| target | measured | met |\n|---|---|---|\n";
     for (const Target& t : targets)
         md << "| " << t.what << " | " << t.measured << " | " << (t.met ? "yes" : "**no**") << " |\n";
     md << "\n## Throughput of `hamstrip strip` stages, 1000 x 1000 torus (" << tp.triangles
-       << " triangles), median of " << reps << "\n\n| stage | ms (mean) | ms (median) | M tri/s (median) |\n|---|---|---|---|\n";
-    auto stage = [&](const char* name, const std::vector<double>& v) {
+       << " triangles), median of " << reps
+       << "\n\n| stage | ms (mean) | ms (median) | M tri/s (median) | CPU ms (median) | M tri/s CPU "
+          "|\n|---|---|---|---|---|---|\n";
+    auto stage = [&](const char* name, const std::vector<double>& v, const std::vector<double>& c)
+    {
         md << "| " << name << " | " << fmt(mean(v), 1) << " | " << fmt(median(v), 1) << " | "
-           << fmt(tp.triangles / median(v) / 1e3, 1) << " |\n";
+           << fmt(tp.triangles / median(v) / 1e3, 1) << " | " << fmt(median(c), 1) << " | "
+           << fmt(tp.triangles / median(c) / 1e3, 1) << " |\n";
     };
-    stage("connectivity (build_quad_mesh)", tp.connectivity);
-    stage("split, default strategy (bands)", tp.split_default);
-    stage("split, random diagonals", tp.split_random);
-    stage("strip (extract_strip)", tp.strip);
-    md << "| connectivity + default split + strip | | " << fmt(core_ms, 1) << " | " << fmt(tp.triangles / core_ms / 1e3, 1)
-       << " |\n";
+    stage("connectivity (build_quad_mesh)", tp.connectivity, tp.cpu_connectivity);
+    stage("split, default strategy (bands)", tp.split_default, tp.cpu_split_default);
+    stage("split, random diagonals", tp.split_random, tp.cpu_split_random);
+    stage("strip (extract_strip)", tp.strip, tp.cpu_strip);
+    md << "| connectivity + default split + strip | | " << fmt(core_ms, 1) << " | "
+       << fmt(tp.triangles / core_ms / 1e3, 1) << " | " << fmt(core_cpu, 1) << " | "
+       << fmt(tp.triangles / core_cpu / 1e3, 1) << " |\n";
     md << "\n## Per mesh\n";
     for (const MeshEntry& e : meshes)
     {
-        md << "\n### " << e.name << "\n\n" << e.mesh.num_faces() << " quads, " << used_vertex_count(e.mesh)
-           << " vertices, " << (e.two_colorable ? "2-colourable" : "not 2-colourable") << ", |S| = C+F-V = "
-           << e.min_flip_set << "\n\n"
-           << "| order | ACMR 16 | ACMR 32 | ACMR 64 | indices/tri | swaps/tri | flips | ms mean | ms median | M tri/s |\n"
-           << "|---|---|---|---|---|---|---|---|---|---|\n";
+        md << "\n### " << e.name << "\n\n"
+           << e.mesh.num_faces() << " quads, " << used_vertex_count(e.mesh) << " vertices, "
+           << (e.two_colorable ? "2-colourable" : "not 2-colourable") << ", |S| = C+F-V = " << e.min_flip_set
+           << "\n\n"
+           << "| order | ACMR 16 | ACMR 32 | ACMR 64 | indices/tri | swaps/tri | flips | ms mean | ms median "
+              "| M tri/s | CPU ms median |\n"
+           << "|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const OrderResult& r : e.orders)
         {
             if (!r.available)
             {
-                md << "| " << r.order << " | n/a: " << r.note << " |||||||||\n";
+                md << "| " << r.order << " | n/a: " << r.note << " ||||||||||\n";
                 continue;
             }
-            md << "| " << r.order << " | " << fmt(r.acmr[0]) << " | " << fmt(r.acmr[1]) << " | " << fmt(r.acmr[2]) << " | "
-               << fmt(r.indices_per_triangle) << " | " << (r.strip ? fmt(r.swaps_per_triangle) : "-") << " | "
+            md << "| " << r.order << " | " << fmt(r.acmr[0]) << " | " << fmt(r.acmr[1]) << " | "
+               << fmt(r.acmr[2]) << " | " << fmt(r.indices_per_triangle) << " | "
+               << (r.strip ? fmt(r.swaps_per_triangle) : "-") << " | "
                << (r.strip ? std::to_string(r.flips) + (r.fell_back ? " (fallback S=F)" : "") : "-") << " | "
                << fmt(mean(r.ms), 2) << " | " << fmt(median(r.ms), 2) << " | "
-               << fmt(2.0 * e.mesh.num_faces() / median(r.ms) / 1e3, 1) << " |\n";
+               << fmt(2.0 * e.mesh.num_faces() / median(r.ms) / 1e3, 1) << " | " << fmt(median(r.cpu_ms), 2)
+               << " |\n";
         }
     }
 
@@ -479,6 +531,7 @@ BenchOutput run_bench(const BenchConfig& config)
             o["ms"] = r.ms;
             o["ms_mean"] = mean(r.ms);
             o["ms_median"] = median(r.ms);
+            o["cpu_ms"] = r.cpu_ms;
             m["orders"].push_back(o);
         }
         j["meshes"].push_back(m);
@@ -489,14 +542,19 @@ BenchOutput run_bench(const BenchConfig& config)
                 {"meshes", agg[i].n},
                 {"acmr", {{"16", agg[i].acmr[0]}, {"32", agg[i].acmr[1]}, {"64", agg[i].acmr[2]}}},
                 {"indices_per_triangle", agg[i].idx},
-                {"mtri_per_s", agg[i].mtri}};
+                {"mtri_per_s", agg[i].mtri},
+                {"mtri_per_s_cpu", agg[i].mtri_cpu}};
     for (const Target& t : targets)
         j["targets"].push_back({{"target", t.what}, {"measured", t.measured}, {"met", t.met}});
     j["throughput_torus_1000"] = {{"triangles", tp.triangles},
                                   {"connectivity_ms", tp.connectivity},
                                   {"split_default_ms", tp.split_default},
                                   {"split_random_ms", tp.split_random},
-                                  {"strip_ms", tp.strip}};
+                                  {"strip_ms", tp.strip},
+                                  {"cpu_connectivity_ms", tp.cpu_connectivity},
+                                  {"cpu_split_default_ms", tp.cpu_split_default},
+                                  {"cpu_split_random_ms", tp.cpu_split_random},
+                                  {"cpu_strip_ms", tp.cpu_strip}};
     return {md.str(), j.dump(1) + "\n"};
 }
 

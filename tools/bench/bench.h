@@ -5,7 +5,9 @@
 #include <hamstrip/hamstrip.h>
 #include <hamstrip/shapes.h>
 
+#include <chrono>
 #include <cstdint>
+#include <ctime>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,21 +18,42 @@ namespace hamstrip::bench
 // One rendering order of one mesh: ours (a strip) or a peer's (a list or strips).
 struct OrderResult
 {
-    std::string order;                 // e.g. "cache k=16", "meshopt_optimizeVertexCacheFifo k=32"
-    bool strip = false;                // a single hamstrip strip
-    bool available = true;             // false: the peer cannot handle this mesh (reason in note)
+    std::string order;     // e.g. "cache k=16", "meshopt_optimizeVertexCacheFifo k=32"
+    bool strip = false;    // a single hamstrip strip
+    bool available = true; // false: the peer cannot handle this mesh (reason in note)
     std::string note;
-    double acmr[3] = {0, 0, 0};        // FIFO 16 / 32 / 64, from our simulator (cross-checked)
-    double indices_per_triangle = 3;   // 3 for lists; GL strip indices for strips
-    double swaps_per_triangle = 0;     // ours only
+    double acmr[3] = {0, 0, 0};      // FIFO 16 / 32 / 64, from our simulator (cross-checked)
+    double indices_per_triangle = 3; // 3 for lists; GL strip indices for strips
+    double swaps_per_triangle = 0;   // ours only
     uint32_t flips = 0, flip_candidates = 0, min_flip_set = 0; // ours only
-    bool fell_back = false;            // ours: JoinCycles needed every face
-    std::vector<double> ms;            // one time per repetition
+    bool fell_back = false;                                    // ours: JoinCycles needed every face
+    std::vector<double> ms;                                    // one wall-clock time per repetition
+    std::vector<double> cpu_ms;                                // the same runs in thread CPU time
 };
+
+// Thread CPU time in ms. On a shared machine wall time also counts the time other processes held
+// the core, so both are recorded: wall for what a user waits, CPU for the work itself.
+inline double thread_cpu_ms()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+// Runs f once, appending its wall-clock and CPU times in ms.
+template <class F> void timed(std::vector<double>& wall, std::vector<double>& cpu, F&& f)
+{
+    const double c0 = thread_cpu_ms();
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    cpu.push_back(thread_cpu_ms() - c0);
+}
 
 // The peers, each run on the (v0,v2) triangulation of the quads (peers.cpp).
 // `triangles`: 3T indices; every result's ACMR is checked against meshopt_analyzeVertexCache.
-std::vector<OrderResult> run_peers(const std::vector<uint32_t>& triangles, uint32_t num_vertices, unsigned reps);
+std::vector<OrderResult> run_peers(const std::vector<uint32_t>& triangles, uint32_t num_vertices,
+                                   unsigned reps);
 
 // ACMR at 16 / 32 / 64 from fifo_cache_misses, asserted equal to meshopt_analyzeVertexCache(
 // ..., k, 0, 0). Throws std::logic_error on any disagreement. Counts every comparison.
@@ -39,7 +62,8 @@ uint64_t crosschecks_done();
 
 // Decodes a GL_TRIANGLE_STRIP (degenerate triangles skipped, optional restart index) into a
 // triangle list, as a GPU would draw it.
-std::vector<uint32_t> gl_strip_triangles(const std::vector<uint32_t>& strip, uint32_t restart = invalid_index);
+std::vector<uint32_t> gl_strip_triangles(const std::vector<uint32_t>& strip,
+                                         uint32_t restart = invalid_index);
 
 // What `hamstrip bench` runs. A mesh is a file (any format the reader takes) or a generator
 // spec: torus:N:M, cube:L, klein:N:M, genus:G:R.
@@ -48,7 +72,7 @@ struct BenchConfig
     std::vector<std::string> meshes; // empty: default_meshes(models_dir, quick)
     std::string models_dir;          // ../shared/models/closed_quad
     unsigned reps = 3;
-    bool quick = false;              // fewer, smaller meshes and one repetition
+    bool quick = false; // fewer, smaller meshes and one repetition
 };
 
 std::vector<std::string> default_meshes(const std::string& models_dir, bool quick);

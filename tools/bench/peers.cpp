@@ -20,17 +20,12 @@ namespace
 
 uint64_t g_crosschecks = 0;
 
-template <class F>
-double time_ms(F&& f)
-{
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 } // namespace
 
-uint64_t crosschecks_done() { return g_crosschecks; }
+uint64_t crosschecks_done()
+{
+    return g_crosschecks;
+}
 
 void measure_acmr(const std::vector<uint32_t>& triangles, uint32_t num_vertices, double acmr[3])
 {
@@ -42,9 +37,9 @@ void measure_acmr(const std::vector<uint32_t>& triangles, uint32_t num_vertices,
             meshopt_analyzeVertexCache(triangles.data(), triangles.size(), num_vertices, ks[i], 0, 0);
         // With warp and primgroup 0 meshopt's model is a pure FIFO: the counts must be equal.
         if (uint64_t(st.vertices_transformed) != ours)
-            throw std::logic_error("FIFO simulator disagrees with meshopt_analyzeVertexCache at k=" +
-                                   std::to_string(ks[i]) + ": " + std::to_string(ours) + " vs " +
-                                   std::to_string(st.vertices_transformed));
+            throw std::logic_error(
+                "FIFO simulator disagrees with meshopt_analyzeVertexCache at k=" + std::to_string(ks[i]) +
+                ": " + std::to_string(ours) + " vs " + std::to_string(st.vertices_transformed));
         ++g_crosschecks;
         acmr[i] = triangles.size() >= 3 ? double(ours) / double(triangles.size() / 3) : 0.0;
     }
@@ -75,11 +70,12 @@ std::vector<OrderResult> run_peers(const std::vector<uint32_t>& tris, uint32_t n
     const size_t n = tris.size(), nt = n / 3;
     std::vector<uint32_t> order(n);
 
-    auto list_order = [&](const std::string& name, auto&& optimize) {
+    auto list_order = [&](const std::string& name, auto&& optimize)
+    {
         OrderResult r;
         r.order = name;
         for (unsigned i = 0; i < reps; ++i)
-            r.ms.push_back(time_ms([&] { optimize(order.data()); }));
+            timed(r.ms, r.cpu_ms, [&] { optimize(order.data()); });
         measure_acmr(order, nv, r.acmr);
         r.indices_per_triangle = 3.0;
         out.push_back(std::move(r));
@@ -95,13 +91,16 @@ std::vector<OrderResult> run_peers(const std::vector<uint32_t>& tris, uint32_t n
     for (bool restart : {true, false})
     {
         OrderResult r;
-        r.order = std::string("meshopt_optimizeVertexCacheStrip + stripify (") + (restart ? "restart)" : "degenerate)");
+        r.order = std::string("meshopt_optimizeVertexCacheStrip + stripify (") +
+                  (restart ? "restart)" : "degenerate)");
         size_t len = 0;
         for (unsigned i = 0; i < reps; ++i)
-            r.ms.push_back(time_ms([&] {
-                meshopt_optimizeVertexCacheStrip(order.data(), tris.data(), n, nv);
-                len = meshopt_stripify(strip.data(), order.data(), n, nv, restart ? ~0u : 0u);
-            }));
+            timed(r.ms, r.cpu_ms,
+                  [&]
+                  {
+                      meshopt_optimizeVertexCacheStrip(order.data(), tris.data(), n, nv);
+                      len = meshopt_stripify(strip.data(), order.data(), n, nv, restart ? ~0u : 0u);
+                  });
         std::vector<uint32_t> s(strip.begin(), strip.begin() + ptrdiff_t(len));
         const std::vector<uint32_t> drawn = gl_strip_triangles(s, restart ? ~0u : invalid_index);
         if (drawn.size() != n) throw std::logic_error(r.order + " lost triangles");
@@ -123,7 +122,8 @@ std::vector<OrderResult> run_peers(const std::vector<uint32_t>& tris, uint32_t n
         omerr().disable();
         for (size_t t = 0; t < nt; ++t)
         {
-            const Mesh::VertexHandle vh[3] = {Mesh::VertexHandle(int(tris[3 * t])), Mesh::VertexHandle(int(tris[3 * t + 1])),
+            const Mesh::VertexHandle vh[3] = {Mesh::VertexHandle(int(tris[3 * t])),
+                                              Mesh::VertexHandle(int(tris[3 * t + 1])),
                                               Mesh::VertexHandle(int(tris[3 * t + 2]))};
             if (!mesh.add_face(vh[0], vh[1], vh[2]).is_valid()) ++refused;
         }
@@ -141,7 +141,7 @@ std::vector<OrderResult> run_peers(const std::vector<uint32_t>& tris, uint32_t n
         for (unsigned i = 0; i < reps; ++i)
         {
             OpenMesh::StripifierT<Mesh> stripifier(mesh);
-            r.ms.push_back(time_ms([&] { stripifier.stripify(); }));
+            timed(r.ms, r.cpu_ms, [&] { stripifier.stripify(); });
             if (i + 1 < reps) continue;
             drawn.clear();
             indices = stripifier.n_strips() - 1;
@@ -156,7 +156,8 @@ std::vector<OrderResult> run_peers(const std::vector<uint32_t>& tris, uint32_t n
         if (drawn.size() != n)
         {
             r.available = false;
-            r.note = "StripifierT covered " + std::to_string(drawn.size() / 3) + " of " + std::to_string(nt) + " triangles";
+            r.note = "StripifierT covered " + std::to_string(drawn.size() / 3) + " of " + std::to_string(nt) +
+                     " triangles";
         }
         else
         {
