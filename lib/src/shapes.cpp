@@ -25,8 +25,9 @@ constexpr double two_pi = 2.0 * std::numbers::pi;
 class LatticePatches
 {
 public:
-    // Lattice points are (x, y, z) with 0 <= x < ex, 0 <= y < ey, 0 <= z < ez.
-    LatticePatches(uint64_t ex, uint64_t ey, uint64_t ez) : ey_(ey), ez_(ez) { (void)ex; }
+    // Lattice points are (x, y, z) with 0 <= y < ey, 0 <= z < ez (x is unbounded: it is the
+    // most significant part of the key).
+    LatticePatches(uint64_t ey, uint64_t ez) : ey_(ey), ez_(ez) {}
 
     // An r x r grid of quads on the square origin + a*u + b*v, 0 <= a, b <= r, where u and v are
     // unit lattice axes. Quads run (a,b) (a+1,b) (a+1,b+1) (a,b+1): counter-clockwise seen from
@@ -149,7 +150,7 @@ PolyMesh make_cube(uint32_t levels)
     // (N = 2^L) sharing its border with the neighbouring faces: built here directly.
     const uint32_t n = 1u << levels;
     const uint64_t ext = uint64_t(n) + 1;
-    LatticePatches lattice(ext, ext, ext);
+    LatticePatches lattice(ext, ext);
     for (const BoxFace& f : box_faces)
     {
         int64_t origin[3] = {0, 0, 0};
@@ -214,7 +215,7 @@ PolyMesh make_genus(uint32_t g, uint32_t refine)
         return !(x == 1 && y % 2 == 1);
     };
     const uint64_t r = refine;
-    LatticePatches lattice(nx * r + 1, ny * r + 1, r + 1);
+    LatticePatches lattice(ny * r + 1, r + 1);
     for (int64_t y = 0; y < int64_t(ny); ++y)
         for (int64_t x = 0; x < int64_t(nx); ++x)
         {

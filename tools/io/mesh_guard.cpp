@@ -1254,7 +1254,6 @@ GuardResult guard_om(std::string_view s)
             else
             {
                 // Before 2.0 faces list their vertices: 3 or 4 each, or a 16-bit count for 'P'.
-                const uint64_t start = p;
                 for (uint64_t f = 0; f < nf; ++f)
                 {
                     uint64_t k = mesh_type == 'T' ? 3 : mesh_type == 'Q' ? 4 : 0;
@@ -1269,7 +1268,6 @@ GuardResult guard_om(std::string_view s)
                         return fail(truncated);
                 }
                 size = 0;
-                (void)start;
             }
         }
         else if (c.entity == 6 && c.type == 7) // halfedges: next, to-vertex, face for both halves

@@ -2,13 +2,19 @@
 // exactly as the file states it, or refused with one line naming the file and the element.
 //
 // OpenMesh does the parsing, through an importer of our own (never PolyMeshT::add_face, which
-// rewrites non-manifold faces). OpenMesh's readers are not safe on bad input, though: measured on
-// Debian 12's OpenMesh 9.0 they drop unparseable OBJ vertices and faces without a word, remove a
-// repeated vertex from an OBJ face, loop for minutes on an OFF header declaring a billion
-// elements, and deliver uninitialised indices after a bad OFF number. So every file is first
-// checked by a cheap pre-scan (mesh_guard.h) that bounds the declared counts by the file size and
-// finds malformed elements with their line, and OpenMesh's result is then compared with what the
-// pre-scan counted. Any disagreement is an error, never a silent change of the mesh.
+// rewrites non-manifold faces). Its readers are not safe on bad input, though. Measured on
+// Debian 12's OpenMesh 9.0: the OBJ reader silently drops a "v" line whose numbers do not parse
+// (shifting every later index), drops an unparseable or beyond-int vertex reference from its face,
+// removes repeated vertices, drops faces left with under 3 vertices, and reads an "mtllib" file
+// to its end (../../dev/zero never ends); the OFF reader hands over uninitialised indices after a
+// bad number, repeats the last face of a short file and loops for minutes on a header declaring a
+// billion elements; the ASCII PLY reader returns empty faces after a "nan" and fewer faces from a
+// short file, both as success, and spins forever in its header loop on a number that does not
+// parse; the OM reader aborts the process on an assertion for an unexpected chunk layout. So every
+// file first goes through a pre-scan (mesh_guard.h) that walks it the way OpenMesh will, bounds
+// every declared count by the bytes present and finds the first malformed element with its line;
+// OpenMesh's result is then compared with what the pre-scan counted. Any disagreement is an
+// error, never a silent change of the mesh.
 //
 // What reaches the core is exact in topology: the file's vertex count, its faces in file order,
 // each with its vertices in file order. Positions are the file's values rounded to float, because
