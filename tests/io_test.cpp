@@ -472,7 +472,7 @@ TEST_CASE("read_mesh: an OBJ material library must be a regular file", "[io]")
     CHECK(require_read(dir.write("gone.obj", "mtllib missing.mtl\n" + tri)).num_faces() == 1); // a warning only
 }
 
-TEST_CASE("read_mesh: a 250k-quad OBJ loads well within a second", "[io]")
+TEST_CASE("read_mesh: a 250k-quad OBJ loads in about half a second", "[io]")
 {
     TempDir dir;
     const PolyMesh torus = float_rounded(hamstrip::make_torus(500, 500));
@@ -484,7 +484,9 @@ TEST_CASE("read_mesh: a 250k-quad OBJ loads well within a second", "[io]")
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     INFO("read in " << s << " s");
     CHECK(back.indices == torus.indices);
-    CHECK(s < 3.0); // about 0.5 s here; OpenMesh's own OBJ parser is most of it
+    // About 0.5 s on an idle development machine, 90% of it OpenMesh's own OBJ parser. The bound
+    // only catches an order-of-magnitude regression (say, a quadratic guard) on a loaded CI host.
+    CHECK(s < 6.0);
 }
 
 // ---------------------------------------------------------------------------------------------
