@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <sys/resource.h>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -378,10 +379,18 @@ TEST_CASE("read_mesh: negative, out-of-range and 2^31 vertex indices", "[io]")
     require_error(dir.write("farb.ply", cube_ply_binary(-1.0f, 8)), {"face 5 of 6 refers to vertex 8"});
 }
 
-TEST_CASE("read_mesh: headers declaring a billion elements are refused quickly", "[io]")
+// Peak resident memory of this process so far, in MiB.
+static double peak_rss_mib()
+{
+    rusage u{};
+    ::getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_maxrss) / 1024.0;
+}
+
+TEST_CASE("read_mesh: headers declaring a billion elements are refused without allocating them", "[io]")
 {
     TempDir dir;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double before = peak_rss_mib();
     require_error(dir.write("b.off", "OFF\n1000000000 1000000000 0\n0 0 0\n"), {"1000000000 vertices", "more than the"});
     require_error(dir.write("b.ply", ply_header("ascii", 1000000000, 1000000000) + "0 0 0\n"),
                   {"1000000000 vertex elements", "bytes after the header"});
@@ -395,8 +404,8 @@ TEST_CASE("read_mesh: headers declaring a billion elements are refused quickly",
     std::string om(reinterpret_cast<const char*>(cube_om), sizeof cube_om);
     om.replace(4, 4, le32(1000000000));
     require_error(dir.write("b.om", om), {"1000000000 vertices"});
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    CHECK(s < 2.0); // nothing was allocated or looped over per declared element
+    // Trusting any of these headers would allocate gigabytes; the peak must not move by much.
+    CHECK(peak_rss_mib() - before < 256.0);
 }
 
 TEST_CASE("read_mesh: OFF and PLY details OpenMesh would misread", "[io]")
@@ -472,21 +481,19 @@ TEST_CASE("read_mesh: an OBJ material library must be a regular file", "[io]")
     CHECK(require_read(dir.write("gone.obj", "mtllib missing.mtl\n" + tri)).num_faces() == 1); // a warning only
 }
 
-TEST_CASE("read_mesh: a 250k-quad OBJ loads in about half a second", "[io]")
+TEST_CASE("read_mesh: a 250k-quad OBJ round-trips exactly", "[io]")
 {
+    // Speed is measured by the benchmark, never by a timed test; this checks that a large file
+    // (where the guard's pre-scan and OpenMesh's parser must agree on every line) comes back whole.
     TempDir dir;
     const PolyMesh torus = float_rounded(hamstrip::make_torus(500, 500));
     const std::string path = dir.file("t.obj");
     std::string error;
     REQUIRE(hamstrip::io::write_file_atomic(path, hamstrip::io::obj_text(torus), error));
-    const auto t0 = std::chrono::steady_clock::now();
     const PolyMesh back = require_read(path);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    INFO("read in " << s << " s");
     CHECK(back.indices == torus.indices);
-    // About 0.5 s on an idle development machine, 90% of it OpenMesh's own OBJ parser. The bound
-    // only catches an order-of-magnitude regression (say, a quadratic guard) on a loaded CI host.
-    CHECK(s < 6.0);
+    CHECK(back.face_sizes == torus.face_sizes);
+    CHECK(back.positions == torus.positions);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -633,14 +640,14 @@ TEST_CASE("parse_strip: errors name the line; huge counts cost nothing", "[io]")
     CHECK(error_of("hamstrip-strip 1\nvertices 4\ntriangles 2\ngeneralized 0 1 2 3\n") ==
           "line 4: expected 'closed', found 'generalized'");
 
-    const auto t0 = std::chrono::steady_clock::now();
+    const double before = peak_rss_mib();
     CHECK(error_of("hamstrip-strip 1\nvertices 4\ntriangles 5000000000\n" + good_tail) ==
           "line 3: bad triangles value '5000000000'");
     CHECK(error_of("hamstrip-strip 1\nvertices 4\ntriangles 4000000000\n" + good_tail) ==
           "line 5: generalized has 4 indices, expected 4000000002");
     CHECK(error_of("hamstrip-strip 1\nvertices 99999999999999999999\n") ==
           "line 2: bad vertices value '99999999999999999999'");
-    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0);
+    CHECK(peak_rss_mib() - before < 256.0); // the declared counts were never allocated
 }
 
 TEST_CASE("read_strip_file: file errors carry the path", "[io]")

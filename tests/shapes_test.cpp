@@ -253,17 +253,14 @@ TEST_CASE("make_cube: V = 6*4^L + 2, F = 6*4^L, sphere of outward quads", "[shap
     }
 }
 
-TEST_CASE("make_cube: levels 7 and 8 are quick and have the right counts", "[shapes]")
+TEST_CASE("make_cube: levels 7 and 8 have the right counts", "[shapes]")
 {
     for (uint32_t level : {7u, 8u})
     {
-        const auto t0 = std::chrono::steady_clock::now();
         const PolyMesh mesh = hamstrip::make_cube(level);
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        INFO("level " << level << " built in " << ms << " ms");
+        INFO("level " << level);
         CHECK(mesh.num_faces() == 6u << (2 * level));
         CHECK(mesh.num_vertices() == (6u << (2 * level)) + 2);
-        CHECK(ms < 5000); // about 0.1 s for level 8 on the development machine; generous for CI
     }
     const Topology t = topology(hamstrip::make_cube(7));
     CHECK(t.problem.empty());
