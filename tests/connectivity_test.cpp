@@ -2,6 +2,8 @@
 // (orientation, Euler characteristic, genus, 2-colourability) on meshes whose answers are known.
 #include "test_support.h"
 
+#include <sys/mman.h>
+
 using namespace hamstrip;
 
 namespace
@@ -114,6 +116,20 @@ TEST_CASE("build_quad_mesh: two components", "[connectivity]")
     CHECK(d.status == Status::disconnected);
     CHECK(d.value == 2);
     CHECK(d.face == 6);
+}
+
+TEST_CASE("build_quad_mesh: too large for 32-bit indices", "[connectivity]")
+{
+    // 2^32 face corners cannot be indexed by uint32_t halfedges. The array is a lazily mapped,
+    // never-touched region (MAP_NORESERVE): the size check must refuse it before reading it.
+    const size_t n = size_t(1) << 32;
+    void* p = ::mmap(nullptr, n * sizeof(uint32_t), PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    REQUIRE(p != MAP_FAILED);
+    const std::span<const uint32_t> huge(static_cast<const uint32_t*>(p), n);
+    CHECK(validate_polygon_mesh(8, huge.first(n / 4), huge).status == Status::too_large);
+    QuadMesh m;
+    CHECK(build_quad_mesh(8, huge.first(n / 4), huge, m).status != Status::ok);
+    ::munmap(p, n * sizeof(uint32_t));
 }
 
 TEST_CASE("validate_polygon_mesh: accepts mixed cages, refuses what quads refuse", "[connectivity]")
