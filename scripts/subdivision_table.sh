@@ -1,5 +1,5 @@
 #!/bin/sh
-# Generates the comparison tables of docs/subdivision.md: `hamstrip subdiv --fine all --json`
+# Generates the comparison tables of docs/subdivision.md: `hamstrip subdiv --fine all --json --verify`
 # on levels 0-5 of the bundled models, ../shared/models/closed_quad/ and the closed shapes of
 # ../shared/models/osd_regression/ (shapes `subdiv` refuses, e.g. with boundaries, are listed
 # as skipped). The tables replace the text between the two "generated" markers of the doc.
@@ -21,7 +21,7 @@ for f in "$here"/models/*.obj "$shared"/closed_quad/*.obj "$shared"/osd_regressi
   esac
   name=$group.$(basename "$f" .obj)
   # Klein bottles cannot be wound consistently; OpenSubdiv makes those edges sharp.
-  if "$bin" subdiv "$f" --levels "$levels" --fine all --json --allow-non-manifold --max-faces 8000000 \
+  if "$bin" subdiv "$f" --levels "$levels" --fine all --json --verify --allow-non-manifold --max-faces 8000000 \
       >"$out/$name.json" 2>"$out/$name.err"; then
     rm -f "$out/$name.err"
   else

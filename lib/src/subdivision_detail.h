@@ -12,7 +12,7 @@ namespace hamstrip::detail
 // JoinCycles over S, then over every face if S does not suffice (counted in out.widened).
 void join_restricted(const QuadMesh& mesh, LevelSplit& out, std::span<const uint32_t> S);
 
-// The shared base-level split: the `cache` strategy's band layout; sets hier's plan (source, field).
+// The shared base-level split: the best band layout for the FIFO; sets hier's plan (source, field, width).
 LevelSplit base_band_split(const QuadMesh& mesh, LevelOptions& options);
 
 // hier on a fine level (bits and split counts; the caller counts the inheritance).

@@ -18,18 +18,18 @@
 //   * What the fine comb needs in addition is a black spine between every two coarse ones, at
 //     the odd levels (2k+1)W, where it crosses coarse teeth: one inherited child per tooth.
 //   * So hier needs no preference for the inherited diagonals: it keeps them by drawing the
-//     fine comb on the nested field with the coarse width. (The `cache` strategy run afresh on
-//     each level happens to draw the same comb whenever it picks the same width: its double
-//     sweep from corner 0 ends at the same coarse vertex on every level. hier does not rely on
-//     that: the source is fixed once, the field is derived rather than searched, and the width
-//     is kept unless another one is clearly better.)
+//     fine comb on the nested field with the coarse width. (A band layout run afresh on each
+//     level draws the same comb whenever it picks the same width, since its double sweep from
+//     corner 0 ends at the same coarse vertex on every level. hier does not rely on that: the
+//     source is fixed once, the field is derived rather than searched, and the width is kept
+//     unless another one is clearly better.)
 //
 // The flip set S is {non-inherited children} + {inherited children whose comb diagonal
 // differs}. The comb on a 2-colourable level is a single cycle with no flip (sec. 6.3), so
 // JoinCycles over S finds nothing to join; it still runs, and widens to S = F if it ever had
 // to, so no broken strip can come out.
 //
-// The band width starts as the base level's (the `cache` strategy's choice). Each fine level
+// The band width starts as the base level's (the best of band_widths_for_cache). Each fine level
 // simulates the `cache` candidates for the FIFO, three wider ones and the coarse width, and of
 // those within hier_width_tolerance of the fewest misses takes the one that keeps the most
 // inherited diagonals. Once the coarse level has more than hier_frozen_width_faces faces its
@@ -149,9 +149,10 @@ namespace detail
 
 LevelSplit base_band_split(const QuadMesh& mesh, LevelOptions& options)
 {
-    // The `cache` strategy's choice (strategy_cache.cpp), made here so that its width is known:
-    // band_diagonals at each candidate width for the FIFO, split, simulated, the fewest misses
-    // kept. parallel, orthogonal, hier and fresh share this base level; hier nests its field
+    // The `cache` strategy's first step (strategy_cache.cpp), made here so that its width is
+    // known: band_diagonals at each width of band_widths_for_cache, split, simulated, the fewest
+    // misses kept. (cache_strategy goes on with a width search and pairs of flips that no
+    // nesting survives.) parallel, orthogonal, hier and fresh share this base level; hier nests its field
     // and its width on it.
     LevelSplit out;
     uint64_t best_misses = ~uint64_t(0);
@@ -188,7 +189,7 @@ LevelSplit hier_fine_split(const QuadMesh& fine, std::span<const uint8_t> coarse
     assert(plan.source < fine.num_vertices && !plan.field.empty() && plan.field.size() <= fine.num_vertices);
     std::vector<uint32_t> phi = nested_field(fine, plan.field);
 
-    // Candidate widths: those of the `cache` strategy for the FIFO, the coarse level's, and a
+    // Candidate widths: band_widths_for_cache for the FIFO, the coarse level's, and a
     // few wider ones (fewer spines, so fewer inherited children turned). Each is simulated; of
     // those within hier_width_tolerance of the fewest misses the one keeping the most inherited
     // diagonals wins, the coarse width on a tie (same odd W: the spines nest).

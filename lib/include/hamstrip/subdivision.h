@@ -58,7 +58,7 @@ struct LevelSplit
 struct BandPlan
 {
     uint32_t source = invalid_index; // BFS source vertex (the base level's far vertex)
-    uint32_t width = 0;              // odd band width W of the last hier level (0 before one)
+    uint32_t width = 0;              // odd band width W of the last level (the base's, then hier's)
     std::vector<uint32_t> field;     // BFS level of every vertex of the last strip level
 };
 
@@ -70,10 +70,13 @@ struct LevelOptions
 };
 
 // Base-level split (level 0 of a quad cage, or level 1 of a non-quad cage). parallel,
-// orthogonal, hier and fresh all start from the same split, the `cache` strategy's band layout
-// (strategies.h), so that their fine levels differ only by the inheritance rule; it also fixes
-// options.plan (the source and the winning width) when options.plan.source is unset.
-// native starts from all-zero bits joined over S = F. Always a single cycle.
+// orthogonal, hier and fresh all start from the same split, the band layout (strategies.h) at
+// the widths band_widths_for_cache gives, the one with the fewest FIFO misses (the `cache`
+// strategy's first step, without its later search and flip pairs), so that their fine levels
+// differ only by the rule that carries them down; it also sets
+// options.plan: the band layout's far vertex as the source, its level field, the winning width.
+// native starts from all-zero bits joined over S = F. Always a single cycle. O(F) (three widths
+// tried).
 LevelSplit split_base_level(const QuadMesh& mesh, FineStrategy strategy, LevelOptions& options);
 
 // Base-level split from given initial bits, joined over S = F.
@@ -84,6 +87,8 @@ LevelSplit split_base_level(const QuadMesh& mesh, std::vector<uint8_t> base);
 // options.cache_size; hier reads and advances options.plan (the coarse level's field must be
 // there: split_base_level or the previous hier level put it there). Always returns a single
 // cycle: if a restricted S does not suffice it is widened to every face (counted in `widened`).
+// O(F) for every strategy: hier builds one comb per candidate width (up to 7 while the coarse
+// level has at most 65,536 faces, then 1), fresh three.
 LevelSplit split_fine_level(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, FineStrategy strategy,
                             LevelOptions& options);
 
