@@ -25,9 +25,11 @@
 //     unless another one is clearly better.)
 //
 // The flip set S is {non-inherited children} + {inherited children whose comb diagonal
-// differs}. The comb on a 2-colourable level is a single cycle with no flip (sec. 6.3), so
-// JoinCycles over S finds nothing to join; it still runs, and widens to S = F if it ever had
-// to, so no broken strip can come out.
+// differs}. The comb on a 2-colourable level is a single cycle with no flip (sec. 6.3): cutting
+// along a red tree that spans the red class leaves one boundary cycle that every triangle
+// touches. nested_comb checks that its tree spans (joins + 1 = red vertices), so JoinCycles
+// over S would find nothing to join and is skipped; if the check ever failed, hier would start
+// from the inherited diagonals and join over S, then over every face: no broken strip.
 //
 // The band width starts as the base level's (the best of band_widths_for_cache). Each fine level
 // simulates the `cache` candidates for the FIFO, three wider ones and the coarse width, and of
@@ -238,6 +240,7 @@ LevelSplit hier_fine_split(const QuadMesh& fine, std::span<const uint8_t> coarse
     }
     uint32_t width = 0;
     if (pick) width = pick->width, best_bits = pick->bits;
+    const bool comb = !best_bits.empty(); // a spanning red tree: one cycle (nested_comb)
     if (best_bits.empty())
     {
         // Only a level that is not 2-colourable gets here (never a Catmull-Clark level): the
@@ -247,7 +250,7 @@ LevelSplit hier_fine_split(const QuadMesh& fine, std::span<const uint8_t> coarse
             best_bits[c] = coarse_bits[c >> 2];
         width = 0;
     }
-    LevelSplit out = steer_inherited(fine, coarse_bits, best_bits);
+    LevelSplit out = steer_inherited(fine, coarse_bits, best_bits, comb);
     plan.width = width;
     plan.field = std::move(phi);
     return out;

@@ -170,24 +170,39 @@ LevelSplit split_fine_level(const QuadMesh& fine, std::span<const uint8_t> coars
     return out;
 }
 
-LevelSplit steer_inherited(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, std::span<const uint8_t> target)
+LevelSplit steer_inherited(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, std::span<const uint8_t> target,
+                           bool target_is_one_cycle)
 {
     const uint32_t nf = fine.num_faces();
     assert(nf == 4 * coarse_bits.size() && target.size() == nf);
     LevelSplit out;
-    out.bits.resize(nf);
+    out.bits.assign(target.begin(), target.end());
     std::vector<uint32_t> S;
-    S.reserve(nf / 2 + nf / 8);
+    if (!target_is_one_cycle) S.reserve(nf / 2 + nf / 8);
+    uint32_t candidates = 0;
     for (uint32_t c = 0; c < nf; ++c)
     {
         const uint8_t d = coarse_bits[c >> 2];
-        const bool inherited = is_inherited_child(c, coarse_bits);
-        out.bits[c] = target[c];
-        if (!inherited || target[c] != d) S.push_back(c);
-        out.steered += inherited && target[c] != d;
+        const bool inherited = is_inherited_child(c, coarse_bits), changed = target[c] != d;
+        if (!inherited || changed)
+        {
+            ++candidates;
+            if (!target_is_one_cycle) S.push_back(c);
+        }
+        out.steered += inherited && changed;
+        out.inherited += inherited;
+        out.inherited_kept += inherited && !changed;
+        out.u_turns += !inherited && changed;
     }
-    detail::join_restricted(fine, out, S);
-    count_inheritance(out, coarse_bits);
+    if (target_is_one_cycle)
+    {
+        // Proved by the caller: JoinCycles over S would find one cycle and flip nothing.
+        out.flip_candidates = candidates;
+        out.split = {1, 0, 1};
+    }
+    else
+        detail::join_restricted(fine, out, S); // flips only faces of S, then widens if it must
+    if (out.split.flips != 0) count_inheritance(out, coarse_bits);
     return out;
 }
 

@@ -112,8 +112,11 @@ std::vector<uint32_t> nested_field(const QuadMesh& fine, std::span<const uint32_
 
 // The steering step of hier, exposed for tests: start from the inherited diagonals (parallel
 // in the non-inherited children), set every child to `target` where they differ, and join
-// over S = {non-inherited children} + {inherited children the target changed}.
-LevelSplit steer_inherited(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, std::span<const uint8_t> target);
+// over S = {non-inherited children} + {inherited children the target changed}, widening to
+// S = F if that is not enough. With target_is_one_cycle the caller has proved the target a
+// single cycle (hier: its red tree spans the red class, paper sec. 6.3) and the join is skipped.
+LevelSplit steer_inherited(const QuadMesh& fine, std::span<const uint8_t> coarse_bits, std::span<const uint8_t> target,
+                           bool target_is_one_cycle = false);
 
 // True when fine child c lies on its parent's diagonal (children d and d+2 of a coarse face
 // with bit d), i.e. it inherits the coarse diagonal.
