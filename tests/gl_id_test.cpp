@@ -11,11 +11,13 @@
 
 #include <set>
 
-// Mesa's OSMesa keeps a few hundred bytes of one-time global state that it never frees; the
-// sanitizer build (scripts/sanitize.sh, detect_leaks=1) would report them as leaks of ours.
+// Third-party one-time state that is never freed, which the sanitizer build (scripts/sanitize.sh,
+// detect_leaks=1) would report as leaks of ours: Mesa's OSMesa keeps a few hundred bytes of
+// global state, and OpenMesh 9.0's log streams allocate their console targets (48 bytes in 3
+// objects, in libOpenMeshCore) and never delete them. Only these libraries are suppressed.
 extern "C" const char* __lsan_default_suppressions()
 {
-    return "leak:libOSMesa.so\nleak:libLLVM\nleak:libgallium\n";
+    return "leak:libOSMesa.so\nleak:libLLVM\nleak:libgallium\nleak:libOpenMeshCore.so\n";
 }
 
 namespace

@@ -10,6 +10,10 @@
 #include <string>
 #include <unistd.h>
 
+// OpenMesh 9.0's log streams allocate their console targets once and never free them (48 bytes
+// in libOpenMeshCore); that is not a leak of the reader's.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOpenMeshCore.so\n"; }
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
     if (size < 1) return 0;
