@@ -19,6 +19,8 @@ extern "C" const char* __lsan_default_suppressions()
 {
     return "leak:libOSMesa.so\nleak:libLLVM\nleak:libgallium\nleak:libOpenMeshCore.so\n";
 }
+// Without this LSan lists the suppressions it used on stderr, breaking the one-line errors.
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
 
 namespace
 {

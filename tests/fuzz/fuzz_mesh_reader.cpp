@@ -13,6 +13,7 @@
 // OpenMesh 9.0's log streams allocate their console targets once and never free them (48 bytes
 // in libOpenMeshCore); that is not a leak of the reader's.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libOpenMeshCore.so\n"; }
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
