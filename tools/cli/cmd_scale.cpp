@@ -29,7 +29,7 @@ struct ScaleOptions
 {
     std::string out = "docs/scale.md";
     std::string models = "../shared/models/closed_quad";
-    uint64_t max_faces = 16'800'000;
+    uint64_t max_faces = 17'000'000;
     unsigned reps = 3;
 };
 
