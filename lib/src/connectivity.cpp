@@ -426,13 +426,13 @@ Diagnostic build_from_quads(uint32_t num_vertices, std::vector<uint32_t>&& quads
     return {};
 }
 
-Diagnostic check_quad_array(uint32_t num_vertices, size_t n)
+// An all-quad index array must hold 4 indices a face; a trailing partial face is not a quad.
+Diagnostic check_quad_array(size_t n)
 {
     if (n % 4 == 0) return {};
     Diagnostic d = make(Status::not_quad);
     d.face = uint32_t(n / 4);
     d.value = uint32_t(n % 4);
-    (void)num_vertices;
     return d;
 }
 
@@ -456,7 +456,7 @@ Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> face
 
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::vector<uint32_t>&& quads, QuadMesh& out)
 {
-    Diagnostic d = check_quad_array(num_vertices, quads.size());
+    Diagnostic d = check_quad_array(quads.size());
     if (!d.ok()) return d;
     d = check_quad_faces(num_vertices, quads);
     if (!d.ok()) return d;
