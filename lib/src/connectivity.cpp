@@ -5,6 +5,7 @@
 // in a face, and never checks again. Orientation is not required (paper, sec. 2.2): twins may
 // run in the same direction, as on a Klein bottle.
 #include "hamstrip/hamstrip.h"
+#include "union_find.h"
 
 #include <algorithm>
 #include <cassert>
@@ -186,6 +187,19 @@ struct QuadLayout
     uint32_t face(uint32_t h) const { return h >> 2; }
     uint32_t begin(uint32_t f) const { return 4 * f; }
     uint32_t end(uint32_t f) const { return 4 * f + 4; }
+    // fn(h, from(h), to(h)) for every halfedge in order, a face's corners loaded once.
+    template <class Fn>
+    void for_each_halfedge(Fn&& fn) const
+    {
+        const uint32_t* q = c;
+        for (uint32_t h = 0; h < 4 * nf; h += 4, q += 4)
+        {
+            fn(h, q[0], q[1]);
+            fn(h + 1, q[1], q[2]);
+            fn(h + 2, q[2], q[3]);
+            fn(h + 3, q[3], q[0]);
+        }
+    }
 };
 
 struct PolyLayout
@@ -202,10 +216,18 @@ struct PolyLayout
     uint32_t face(uint32_t h) const { return face_of[h]; }
     uint32_t begin(uint32_t f) const { return first[f]; }
     uint32_t end(uint32_t f) const { return first[f + 1]; }
+    template <class Fn>
+    void for_each_halfedge(Fn&& fn) const
+    {
+        for (uint32_t f = 0; f + 1 < first.size(); ++f)
+            for (uint32_t h = first[f]; h < first[f + 1]; ++h)
+                fn(h, c[h], c[h + 1 < first[f + 1] ? h + 1 : first[f]]);
+    }
 };
 
-// Sorts a small run of (other endpoint, halfedge) keys; buckets hold about half a vertex's
-// valence times two, so insertion sort wins except at poles.
+// Sorts a small run of (other endpoint, halfedge) keys. A vertex is the lower endpoint of
+// about half its edges, each seen twice, so runs hold about its valence: insertion sort wins
+// except at poles.
 void sort_bucket(uint64_t* b, uint64_t* e)
 {
     if (e - b > 32)
@@ -223,49 +245,74 @@ void sort_bucket(uint64_t* b, uint64_t* e)
     }
 }
 
-// Matches halfedges into edges. Each halfedge is pushed on a singly linked list headed at its
-// lower endpoint (one pass, no counting sort); each vertex's list, about half its valence times
-// two long, is then sorted by the other endpoint. O(V + H) except for sorting long lists at
-// poles. Fills twin (invalid_index for a boundary halfedge) and reports the first non-manifold
-// or boundary edge, "first" meaning the one with the lowest halfedge.
+// Groups the halfedges by their lower endpoint with a counting sort: afterwards the halfedges
+// whose lower endpoint is v are bucket[v ? end[v-1] : 0 .. end[v]). Two sequential passes over
+// the corners and scattered but local writes (the endpoints of a face are near one another in
+// any sensibly ordered mesh), where a linked list per vertex would chase a pointer per halfedge.
 template <class Layout>
-Diagnostic match_edges(uint32_t num_vertices, const Layout& m, std::vector<uint32_t>& twin)
+void group_by_lower_vertex(uint32_t num_vertices, const Layout& m, std::vector<uint32_t>& end,
+                           std::vector<uint32_t>& bucket)
 {
     const uint32_t nh = m.num_halfedges();
-    std::vector<uint32_t> head(num_vertices, invalid_index), link(nh);
-    for (uint32_t h = 0; h < nh; ++h)
-    {
-        const uint32_t lo = std::min(m.from(h), m.to(h));
-        link[h] = head[lo];
-        head[lo] = h;
-    }
-
-    twin.resize(nh);
-    uint32_t worst_h = invalid_index, boundary_h = invalid_index;
-    std::vector<uint64_t> keys;
+    end.assign(size_t(num_vertices) + 1, 0);
+    uint32_t* count = end.data() + 1;
+    m.for_each_halfedge([count](uint32_t, uint32_t a, uint32_t b) { ++count[std::min(a, b)]; });
     for (uint32_t v = 0; v < num_vertices; ++v)
+        end[v + 1] += end[v];
+    // end[v] is now the first slot of v; filling moves it to the first slot of v + 1.
+    bucket.resize(nh);
+    uint32_t* slot = end.data();
+    uint32_t* out = bucket.data();
+    m.for_each_halfedge([slot, out](uint32_t h, uint32_t a, uint32_t b) { out[slot[std::min(a, b)]++] = h; });
+}
+
+// Matches halfedges into edges, one lower-endpoint bucket at a time: within a bucket, sorting
+// by the other endpoint puts the halfedges of each edge side by side. O(V + H) except for
+// sorting long buckets at poles. Fills twin (invalid_index for a boundary halfedge) and
+// reports the first non-manifold or boundary edge, "first" meaning the one with the lowest
+// halfedge. `end` and `bucket` come from group_by_lower_vertex.
+template <class Layout>
+Diagnostic match_edges(uint32_t num_vertices, const Layout& m, const std::vector<uint32_t>& end,
+                       const std::vector<uint32_t>& bucket, std::vector<uint32_t>& twin)
+{
+    twin.resize(m.num_halfedges());
+    uint32_t* tw = twin.data();
+    uint32_t worst_h = invalid_index, boundary_h = invalid_index;
+    uint64_t local[64];
+    std::vector<uint64_t> pole;
+    for (uint32_t v = 0, first = 0; v < num_vertices; first = end[v++])
     {
-        keys.clear();
-        for (uint32_t h = head[v]; h != invalid_index; h = link[h])
-            keys.push_back((uint64_t(m.from(h) ^ m.to(h) ^ v) << 32) | h);
-        sort_bucket(keys.data(), keys.data() + keys.size());
-        for (size_t g = 0; g < keys.size();)
+        const uint32_t n = end[v] - first;
+        uint64_t* keys = local;
+        if (n > 64)
         {
-            size_t ge = g + 1;
-            while (ge < keys.size() && (keys[ge] >> 32) == (keys[g] >> 32))
+            pole.resize(n);
+            keys = pole.data();
+        }
+        // The other endpoint is from ^ to ^ v; both corners lie in the halfedge's own face.
+        for (uint32_t i = 0; i < n; ++i)
+        {
+            const uint32_t h = bucket[first + i];
+            keys[i] = (uint64_t(m.from(h) ^ m.to(h) ^ v) << 32) | h;
+        }
+        sort_bucket(keys, keys + n);
+        for (uint32_t g = 0; g < n;)
+        {
+            uint32_t ge = g + 1;
+            while (ge < n && (keys[ge] >> 32) == (keys[g] >> 32))
                 ++ge;
             const uint32_t h0 = uint32_t(keys[g]);
             if (ge - g == 2)
             {
                 const uint32_t h1 = uint32_t(keys[g + 1]);
-                twin[h0] = h1;
-                twin[h1] = h0;
+                tw[h0] = h1;
+                tw[h1] = h0;
             }
             else if (ge - g > 2)
                 worst_h = std::min(worst_h, h0);
             else
             {
-                twin[h0] = invalid_index;
+                tw[h0] = invalid_index;
                 boundary_h = std::min(boundary_h, h0);
             }
             g = ge;
@@ -276,8 +323,9 @@ Diagnostic match_edges(uint32_t num_vertices, const Layout& m, std::vector<uint3
         Diagnostic d = make(Status::non_manifold_edge);
         d.edge_v0 = std::min(m.from(worst_h), m.to(worst_h));
         d.edge_v1 = std::max(m.from(worst_h), m.to(worst_h));
-        for (uint32_t h = head[d.edge_v0]; h != invalid_index; h = link[h])
+        for (uint32_t i = d.edge_v0 ? end[d.edge_v0 - 1] : 0; i < end[d.edge_v0]; ++i)
         {
+            const uint32_t h = bucket[i];
             if (std::max(m.from(h), m.to(h)) != d.edge_v1) continue;
             ++d.value;
             d.faces.push_back(m.face(h));
@@ -298,82 +346,95 @@ Diagnostic match_edges(uint32_t num_vertices, const Layout& m, std::vector<uint3
     return {};
 }
 
+// Walks the corners around vertex from(c0), starting at corner c0, calling visit(c) on each;
+// returns how many there are. Leave a corner through one of its halfedges, cross to the twin, find the corner at v on
+// the other side, then leave that corner through its other halfedge; on a closed edge-manifold
+// mesh this permutes the corners at v, so the walk comes back to c0. Either twin direction.
+template <class Layout, class Visit>
+uint32_t walk_fan(const Layout& m, const uint32_t* twin, uint32_t c0, Visit&& visit)
+{
+    const uint32_t v = m.from(c0);
+    uint32_t c = c0, out = c0, n = 0;
+    do
+    {
+        visit(c);
+        const uint32_t t = twin[out];
+        const bool starts_at_v = m.from(t) == v;
+        c = starts_at_v ? t : m.next(t);
+        out = starts_at_v ? m.prev(t) : c;
+        ++n;
+    } while (c != c0 && n <= m.num_halfedges()); // the bound only guards against a broken twin table
+    return n;
+}
+
 // Bow-tie check: the corners around each vertex, linked across edges, must form one fan.
-// Works for either twin direction.
+// Corner c is the corner at from(c); its two halfedges there are c and prev(c). Walking one
+// fan per vertex covers every corner exactly when no vertex has a second fan, so the clean
+// case needs one bit per vertex and no mark per corner.
 template <class Layout>
 Diagnostic check_vertex_fans(uint32_t num_vertices, const Layout& m, const std::vector<uint32_t>& twin)
 {
     const uint32_t nh = m.num_halfedges();
-    std::vector<uint8_t> fans(num_vertices, 0), seen(nh, 0);
+    std::vector<uint64_t> walked((size_t(num_vertices) + 63) / 64, 0);
+    uint64_t covered = 0;
     for (uint32_t c0 = 0; c0 < nh; ++c0)
     {
-        if (seen[c0]) continue;
-        // Corner c is the corner at from(c); its two halfedges there are c and prev(c).
         const uint32_t v = m.from(c0);
-        if (fans[v] < 255) ++fans[v];
-        // Leave a corner through one of its halfedges, cross to the twin, and find the corner
-        // at v on the other side; then leave that corner through its other halfedge.
-        uint32_t c = c0, out = c0;
-        while (!seen[c])
-        {
-            seen[c] = 1;
-            const uint32_t t = twin[out];
-            const bool starts_at_v = m.from(t) == v;
-            c = starts_at_v ? t : m.next(t);
-            out = starts_at_v ? m.prev(t) : c;
-        }
+        uint64_t& word = walked[v >> 6];
+        const uint64_t bit = uint64_t(1) << (v & 63);
+        if (word & bit) continue;
+        word |= bit;
+        covered += walk_fan(m, twin.data(), c0, [](uint32_t) {});
     }
-    for (uint32_t v = 0; v < num_vertices; ++v)
+    if (covered == nh) return {};
+    // Error path only: find the lowest vertex with two fans and count them.
+    std::vector<uint32_t> fan_of(nh, invalid_index), fans(num_vertices, 0);
+    for (uint32_t c0 = 0; c0 < nh; ++c0)
+    {
+        if (fan_of[c0] != invalid_index) continue;
+        ++fans[m.from(c0)];
+        walk_fan(m, twin.data(), c0, [&fan_of, c0](uint32_t c) { fan_of[c] = c0; });
+    }
+    Diagnostic d = make(Status::non_manifold_vertex);
+    for (uint32_t v = 0; v < num_vertices && d.vertex == invalid_index; ++v)
         if (fans[v] > 1)
         {
-            Diagnostic d = make(Status::non_manifold_vertex);
             d.vertex = v;
-            d.value = fans[v];
-            return d;
+            d.value = std::min(fans[v], 255u);
         }
-    return {};
+    return d;
 }
 
-// Connected components of the dual graph by BFS over twins.
+// Connected components of the dual graph: a union-find over faces, joined across every edge
+// in face order. Unlike a breadth-first search, this reads the twin table in memory order.
 template <class Layout>
 Diagnostic check_connected(const Layout& m, const std::vector<uint32_t>& twin)
 {
     const uint32_t nf = m.num_faces();
-    std::vector<uint8_t> seen(nf, 0);
-    std::vector<uint32_t> queue;
-    queue.reserve(nf);
-    uint32_t components = 0, first_other = invalid_index;
-    for (uint32_t root = 0; root < nf; ++root)
-    {
-        if (seen[root]) continue;
-        if (++components == 2) first_other = root;
-        seen[root] = 1;
-        queue.assign(1, root);
-        for (size_t qi = 0; qi < queue.size(); ++qi)
+    detail::UnionFind parts(nf);
+    for (uint32_t f = 0; f < nf; ++f)
+        for (uint32_t h = m.begin(f); h < m.end(f); ++h)
         {
-            const uint32_t f = queue[qi];
-            for (uint32_t h = m.begin(f); h < m.end(f); ++h)
-            {
-                const uint32_t g = m.face(twin[h]);
-                if (!seen[g])
-                {
-                    seen[g] = 1;
-                    queue.push_back(g);
-                }
-            }
+            const uint32_t g = m.face(twin[h]);
+            if (g < f) parts.join(f, g);
         }
-    }
-    if (components < 2) return {};
+    if (parts.sets() < 2) return {};
     Diagnostic d = make(Status::disconnected);
-    d.value = components;
-    d.face = first_other;
+    d.value = parts.sets();
+    const uint32_t root0 = parts.find(0);
+    for (uint32_t f = 1; f < nf && d.face == invalid_index; ++f)
+        if (parts.find(f) != root0) d.face = f;
     return d;
 }
 
+// The topology checks in their documented order. `end` and `bucket` are scratch space; the
+// caller may pass buffers it will reuse.
 template <class Layout>
-Diagnostic check_topology(uint32_t num_vertices, const Layout& m, std::vector<uint32_t>& twin)
+Diagnostic check_topology(uint32_t num_vertices, const Layout& m, std::vector<uint32_t>& twin,
+                          std::vector<uint32_t>& end, std::vector<uint32_t>& bucket)
 {
-    Diagnostic d = match_edges(num_vertices, m, twin);
+    group_by_lower_vertex(num_vertices, m, end, bucket);
+    Diagnostic d = match_edges(num_vertices, m, end, bucket, twin);
     if (!d.ok()) return d;
     d = check_vertex_fans(num_vertices, m, twin);
     if (!d.ok()) return d;
@@ -394,35 +455,45 @@ Diagnostic validate_polygon_mesh(uint32_t num_vertices, std::span<const uint32_t
         m.first[f + 1] = m.first[f] + face_sizes[f];
         std::fill(m.face_of.begin() + m.first[f], m.face_of.begin() + m.first[f + 1], uint32_t(f));
     }
-    std::vector<uint32_t> twin;
-    return check_topology(num_vertices, m, twin);
+    std::vector<uint32_t> twin, end, bucket;
+    return check_topology(num_vertices, m, twin, end, bucket);
 }
 
 namespace
 {
 
 // Validates an all-quad index array and, if it is good, moves it into `out` with its
-// halfedge tables.
+// halfedge tables. The scratch space of the checks is `out`'s own edge tables, so a caller
+// that rebuilds into the same QuadMesh allocates (and page-faults) nothing new.
 Diagnostic build_from_quads(uint32_t num_vertices, std::vector<uint32_t>&& quads, QuadMesh& out)
 {
-    std::vector<uint32_t> twin;
-    Diagnostic d = check_topology(num_vertices, QuadLayout{quads.data(), uint32_t(quads.size() / 4)}, twin);
+    std::vector<uint32_t> twin = std::move(out.twin), edge = std::move(out.edge),
+                          edge_halfedge = std::move(out.edge_halfedge);
+    out = QuadMesh{};
+    // edge_halfedge first serves as the V + 1 bucket ends; reserving its final size up front
+    // keeps the later resize from reallocating.
+    edge_halfedge.reserve(std::max<size_t>(quads.size() / 2, size_t(num_vertices) + 1));
+    Diagnostic d = check_topology(num_vertices, QuadLayout{quads.data(), uint32_t(quads.size() / 4)}, twin,
+                                  edge_halfedge, edge);
     if (!d.ok()) return d;
+    const uint32_t nh = uint32_t(quads.size());
+    edge.resize(nh);
+    edge_halfedge.resize(nh / 2);
+    // Edges are numbered in halfedge order, so the union-find of the split walks memory
+    // roughly in face order.
+    uint32_t ne = 0;
+    for (uint32_t h = 0; h < nh; ++h)
+        if (const uint32_t t = twin[h]; t > h)
+        {
+            edge[h] = edge[t] = ne;
+            edge_halfedge[ne++] = h;
+        }
+    assert(ne == nh / 2);
     out.num_vertices = num_vertices;
     out.corners = std::move(quads);
     out.twin = std::move(twin);
-    const uint32_t nh = out.num_halfedges();
-    out.edge.resize(nh);
-    out.edge_halfedge.clear();
-    out.edge_halfedge.reserve(nh / 2);
-    // Edges are numbered in halfedge order, so the union-find of the split walks memory
-    // roughly in face order.
-    for (uint32_t h = 0; h < nh; ++h)
-        if (out.twin[h] > h)
-        {
-            out.edge[h] = out.edge[out.twin[h]] = uint32_t(out.edge_halfedge.size());
-            out.edge_halfedge.push_back(h);
-        }
+    out.edge = std::move(edge);
+    out.edge_halfedge = std::move(edge_halfedge);
     return {};
 }
 
