@@ -107,6 +107,57 @@ TEST_CASE("build_quad_mesh: bow-tie vertex", "[connectivity]")
     CHECK(d.value == 2);
 }
 
+TEST_CASE("build_quad_mesh: a bow-tie of three fans counts them", "[connectivity]")
+{
+    // Three cubes sharing only vertex 0; the lowest vertex with several fans is reported.
+    std::vector<uint32_t> idx = cube_quads;
+    for (uint32_t copy = 1; copy <= 2; ++copy)
+        for (uint32_t v : cube_quads)
+            idx.push_back(v == 0 ? 0 : v + 7 * copy);
+    const Diagnostic d = build(22, std::vector<uint32_t>(18, 4), idx);
+    CHECK(d.status == Status::non_manifold_vertex);
+    CHECK(d.vertex == 0);
+    CHECK(d.value == 3);
+}
+
+TEST_CASE("build_quad_mesh: rebuilding into the same QuadMesh equals a fresh build", "[connectivity]")
+{
+    // The builder reuses the buffers `out` holds as scratch space: meshes of growing and
+    // shrinking sizes, a failure in between (which must leave `out` empty) and a rebuild from
+    // the mesh's own corner array must all give exactly what a fresh QuadMesh gets.
+    const std::vector<PolyMesh> meshes = {make_torus(12, 7), make_cube(3), make_torus(3, 3), make_klein(8, 6),
+                                          make_genus(3), make_cube(1), make_torus(40, 30)};
+    QuadMesh reused;
+    for (size_t i = 0; i < meshes.size(); ++i)
+    {
+        const PolyMesh& p = meshes[i];
+        QuadMesh fresh;
+        REQUIRE(build_quad_mesh(p.num_vertices(), p.face_sizes, p.indices, fresh).ok());
+        REQUIRE(build_quad_mesh(p.num_vertices(), p.face_sizes, p.indices, reused).ok());
+        CHECK(reused.num_vertices == fresh.num_vertices);
+        CHECK(reused.corners == fresh.corners);
+        CHECK(reused.twin == fresh.twin);
+        CHECK(reused.edge == fresh.edge);
+        CHECK(reused.edge_halfedge == fresh.edge_halfedge);
+        if (i % 2 == 0)
+        {
+            // From its own corners: the input aliases the storage being reused.
+            REQUIRE(build_quad_mesh(reused.num_vertices, std::span<const uint32_t>(reused.corners), reused).ok());
+            CHECK(reused.twin == fresh.twin);
+            CHECK(reused.corners == fresh.corners);
+        }
+        else
+        {
+            std::vector<uint32_t> boundary(p.indices.begin(), p.indices.end() - 4); // one face short
+            const Diagnostic d = build_quad_mesh(p.num_vertices(), std::move(boundary), reused);
+            CHECK(d.status == Status::boundary_edge);
+            CHECK(reused.num_faces() == 0);
+            CHECK(reused.twin.empty());
+            CHECK(reused.edge.empty());
+        }
+    }
+}
+
 TEST_CASE("build_quad_mesh: two components", "[connectivity]")
 {
     std::vector<uint32_t> idx = cube_quads;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <functional>
 #include <numeric>
 
 namespace hamstrip
@@ -507,36 +508,51 @@ Diagnostic check_quad_array(size_t n)
     return d;
 }
 
+// A copy of the caller's indices in out.corners' storage, so that rebuilding into the same
+// QuadMesh reuses it. Indices that are that storage themselves are copied first.
+std::vector<uint32_t> copy_corners(std::span<const uint32_t> indices, QuadMesh& out)
+{
+    std::vector<uint32_t> corners = std::move(out.corners);
+    const std::less<const uint32_t*> before;
+    if (!indices.empty() && !before(indices.data(), corners.data()) &&
+        before(indices.data(), corners.data() + corners.size()))
+        return std::vector<uint32_t>(indices.begin(), indices.end());
+    corners.assign(indices.begin(), indices.end());
+    return corners;
+}
+
 } // namespace
 
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
                            std::span<const uint32_t> indices, QuadMesh& out)
 {
-    if (face_sizes.empty()) return make(Status::empty);
-    for (size_t f = 0; f < face_sizes.size(); ++f)
+    Diagnostic d;
+    if (face_sizes.empty()) d = make(Status::empty);
+    for (size_t f = 0; f < face_sizes.size() && d.ok(); ++f)
         if (face_sizes[f] != 4)
         {
-            Diagnostic d = make(Status::not_quad);
+            d = make(Status::not_quad);
             d.face = uint32_t(f);
             d.value = face_sizes[f];
-            return d;
         }
-    if (indices.size() != 4 * face_sizes.size()) return check_faces(num_vertices, face_sizes, indices, true);
-    return build_quad_mesh(num_vertices, std::vector<uint32_t>(indices.begin(), indices.end()), out);
+    if (d.ok() && indices.size() != 4 * face_sizes.size()) d = check_faces(num_vertices, face_sizes, indices, true);
+    if (d.ok()) return build_quad_mesh(num_vertices, copy_corners(indices, out), out);
+    out = QuadMesh{};
+    return d;
 }
 
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::vector<uint32_t>&& quads, QuadMesh& out)
 {
     Diagnostic d = check_quad_array(quads.size());
-    if (!d.ok()) return d;
-    d = check_quad_faces(num_vertices, quads);
-    if (!d.ok()) return d;
-    return build_from_quads(num_vertices, std::move(quads), out);
+    if (d.ok()) d = check_quad_faces(num_vertices, quads);
+    if (d.ok()) return build_from_quads(num_vertices, std::move(quads), out);
+    out = QuadMesh{};
+    return d;
 }
 
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> quads, QuadMesh& out)
 {
-    return build_quad_mesh(num_vertices, std::vector<uint32_t>(quads.begin(), quads.end()), out);
+    return build_quad_mesh(num_vertices, copy_corners(quads, out), out);
 }
 
 } // namespace hamstrip

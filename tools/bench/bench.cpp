@@ -197,12 +197,29 @@ std::string fmt(double v, int digits = 3)
     return buf;
 }
 
-// Throughput of `hamstrip strip`'s core stages on the 1000 x 1000 torus.
+// Throughput of `hamstrip strip`'s core stages on the 1000 x 1000 torus. Connectivity and
+// strip are timed twice: into fresh objects, as a one-shot `hamstrip strip` runs (the page
+// faults of new memory included), and rebuilt into the same objects, as a tool that
+// processes mesh after mesh (or level after level) would.
+struct Stage
+{
+    const char* name;
+    std::vector<double> wall = {}, cpu = {}; // ms
+};
+
 struct Throughput
 {
     uint32_t triangles = 0;
-    std::vector<double> connectivity, split_default, split_random, strip;
-    std::vector<double> cpu_connectivity, cpu_split_default, cpu_split_random, cpu_strip; // thread CPU ms
+    Stage conn_fresh{"connectivity (build_quad_mesh), fresh QuadMesh"};
+    Stage conn_reused{"connectivity (build_quad_mesh), rebuilt into the same QuadMesh"};
+    Stage split_random{"split: random diagonals + PartitionEdges + JoinCycles over S = F (the paper's split)"};
+    Stage split_default{"split: default strategy (bands), as run_strategy with its D statistics"};
+    Stage strip_fresh{"strip (extract_strip), fresh Strip"};
+    Stage strip_reused{"strip (extract_strip), into the same Strip"};
+    std::vector<const Stage*> all() const
+    {
+        return {&conn_fresh, &conn_reused, &split_random, &split_default, &strip_fresh, &strip_reused};
+    }
 };
 
 Throughput measure_throughput(unsigned reps)
@@ -210,21 +227,53 @@ Throughput measure_throughput(unsigned reps)
     Throughput t;
     const PolyMesh poly = make_torus(1000, 1000);
     t.triangles = 2 * poly.num_faces();
+    QuadMesh reused_mesh;
+    Strip reused_strip;
+    auto build = [&](QuadMesh& m) { build_quad_mesh(poly.num_vertices(), poly.face_sizes, poly.indices, m); };
+    build(reused_mesh);
     for (unsigned i = 0; i < reps; ++i)
     {
         QuadMesh mesh;
-        timed(t.connectivity, t.cpu_connectivity,
-              [&] { build_quad_mesh(poly.num_vertices(), poly.face_sizes, poly.indices, mesh); });
+        timed(t.conn_fresh.wall, t.conn_fresh.cpu, [&] { build(mesh); });
+        timed(t.conn_reused.wall, t.conn_reused.cpu, [&] { build(reused_mesh); });
         StrategyResult res;
-        StrategyOptions o;
-        timed(t.split_default, t.cpu_split_default, [&] { res = run_strategy(mesh, o); });
-        o.name = "random";
-        StrategyResult rnd;
-        timed(t.split_random, t.cpu_split_random, [&] { rnd = run_strategy(mesh, o); });
+        timed(t.split_default.wall, t.split_default.cpu, [&] { res = run_strategy(mesh, StrategyOptions{}); });
+        // The split alone, as issue 2 defines it: run_strategy also reports D's components.
+        std::vector<uint8_t> bits;
+        timed(t.split_random.wall, t.split_random.cpu, [&] {
+            bits = random_diagonals(mesh.num_faces(), 1);
+            hamiltonian_split(mesh, bits);
+        });
+        if (i == 0) extract_strip(reused_mesh, bits, reused_strip);
         Strip s;
-        timed(t.strip, t.cpu_strip, [&] { extract_strip(mesh, res.bits, s); });
+        timed(t.strip_fresh.wall, t.strip_fresh.cpu, [&] { extract_strip(mesh, bits, s); });
+        timed(t.strip_reused.wall, t.strip_reused.cpu, [&] { extract_strip(reused_mesh, bits, reused_strip); });
     }
     return t;
+}
+
+// Median wall and CPU ms of a pipeline: the sum of its stages' medians.
+struct Pipeline
+{
+    const char* name;
+    double wall = 0, cpu = 0;
+    Pipeline(const char* n, std::initializer_list<const Stage*> stages) : name(n)
+    {
+        for (const Stage* s : stages)
+        {
+            wall += median(s->wall);
+            cpu += median(s->cpu);
+        }
+    }
+};
+
+std::vector<Pipeline> pipelines(const Throughput& t)
+{
+    return {{"connectivity + paper's split + strip, fresh objects", {&t.conn_fresh, &t.split_random, &t.strip_fresh}},
+            {"connectivity + paper's split + strip, reused objects",
+             {&t.conn_reused, &t.split_random, &t.strip_reused}},
+            {"connectivity + default strategy + strip, fresh objects",
+             {&t.conn_fresh, &t.split_default, &t.strip_fresh}}};
 }
 
 } // namespace
@@ -406,18 +455,15 @@ BenchOutput run_bench(const BenchConfig& config)
         targets.push_back(
             {"speed: `cache` >= 5 M triangles/s (1000 x 1000 torus, strategy + split + strip, every k)",
              cache_speed, cache_fast});
-    const double core_ms = median(tp.connectivity) + median(tp.split_default) + median(tp.strip);
-    const double core_random_ms = median(tp.connectivity) + median(tp.split_random) + median(tp.strip);
-    const double core_cpu = median(tp.cpu_connectivity) + median(tp.cpu_split_default) + median(tp.cpu_strip);
-    const double core_random_cpu =
-        median(tp.cpu_connectivity) + median(tp.cpu_split_random) + median(tp.cpu_strip);
-    targets.push_back({"speed: `strip` connectivity + split + strip >= 30 M triangles/s (1000 x 1000 torus, "
-                       "default strategy)",
-                       fmt(tp.triangles / core_cpu / 1e3, 1) + " M triangles/s CPU (random diagonals: " +
-                           fmt(tp.triangles / core_random_cpu / 1e3, 1) +
-                           "; wall: " + fmt(tp.triangles / core_ms / 1e3, 1) + ", random " +
-                           fmt(tp.triangles / core_random_ms / 1e3, 1) + ")",
-                       tp.triangles / core_cpu / 1e3 >= 30});
+    {
+        const std::vector<Pipeline> p = pipelines(tp);
+        auto rate = [&](double ms) { return fmt(tp.triangles / ms / 1e3, 1); };
+        targets.push_back({"speed: `strip` connectivity + split + strip >= 30 M triangles/s (1000 x 1000 torus, the "
+                           "paper's split, fresh objects)",
+                           rate(p[0].cpu) + " M triangles/s CPU (wall " + rate(p[0].wall) + "); reused objects: " +
+                               rate(p[1].cpu) + "; default strategy: " + rate(p[2].cpu),
+                           tp.triangles / p[0].cpu / 1e3 >= 30});
+    }
 
     // ---- Markdown ----
     std::ostringstream md;
@@ -453,19 +499,13 @@ BenchOutput run_bench(const BenchConfig& config)
        << " triangles), median of " << reps
        << "\n\n| stage | ms (mean) | ms (median) | M tri/s (median) | CPU ms (median) | M tri/s CPU "
           "|\n|---|---|---|---|---|---|\n";
-    auto stage = [&](const char* name, const std::vector<double>& v, const std::vector<double>& c)
-    {
-        md << "| " << name << " | " << fmt(mean(v), 1) << " | " << fmt(median(v), 1) << " | "
-           << fmt(tp.triangles / median(v) / 1e3, 1) << " | " << fmt(median(c), 1) << " | "
-           << fmt(tp.triangles / median(c) / 1e3, 1) << " |\n";
-    };
-    stage("connectivity (build_quad_mesh)", tp.connectivity, tp.cpu_connectivity);
-    stage("split, default strategy (bands)", tp.split_default, tp.cpu_split_default);
-    stage("split, random diagonals", tp.split_random, tp.cpu_split_random);
-    stage("strip (extract_strip)", tp.strip, tp.cpu_strip);
-    md << "| connectivity + default split + strip | | " << fmt(core_ms, 1) << " | "
-       << fmt(tp.triangles / core_ms / 1e3, 1) << " | " << fmt(core_cpu, 1) << " | "
-       << fmt(tp.triangles / core_cpu / 1e3, 1) << " |\n";
+    for (const Stage* st : tp.all())
+        md << "| " << st->name << " | " << fmt(mean(st->wall), 1) << " | " << fmt(median(st->wall), 1) << " | "
+           << fmt(tp.triangles / median(st->wall) / 1e3, 1) << " | " << fmt(median(st->cpu), 1) << " | "
+           << fmt(tp.triangles / median(st->cpu) / 1e3, 1) << " |\n";
+    for (const Pipeline& p : pipelines(tp))
+        md << "| **" << p.name << "** | | " << fmt(p.wall, 1) << " | " << fmt(tp.triangles / p.wall / 1e3, 1)
+           << " | " << fmt(p.cpu, 1) << " | " << fmt(tp.triangles / p.cpu / 1e3, 1) << " |\n";
     md << "\n## Per mesh\n";
     for (const MeshEntry& e : meshes)
     {
@@ -546,15 +586,10 @@ BenchOutput run_bench(const BenchConfig& config)
                 {"mtri_per_s_cpu", agg[i].mtri_cpu}};
     for (const Target& t : targets)
         j["targets"].push_back({{"target", t.what}, {"measured", t.measured}, {"met", t.met}});
-    j["throughput_torus_1000"] = {{"triangles", tp.triangles},
-                                  {"connectivity_ms", tp.connectivity},
-                                  {"split_default_ms", tp.split_default},
-                                  {"split_random_ms", tp.split_random},
-                                  {"strip_ms", tp.strip},
-                                  {"cpu_connectivity_ms", tp.cpu_connectivity},
-                                  {"cpu_split_default_ms", tp.cpu_split_default},
-                                  {"cpu_split_random_ms", tp.cpu_split_random},
-                                  {"cpu_strip_ms", tp.cpu_strip}};
+    nlohmann::json stages = nlohmann::json::array();
+    for (const Stage* st : tp.all())
+        stages.push_back({{"stage", st->name}, {"ms", st->wall}, {"cpu_ms", st->cpu}});
+    j["throughput_torus_1000"] = {{"triangles", tp.triangles}, {"stages", stages}};
     return {md.str(), j.dump(1) + "\n"};
 }
 
