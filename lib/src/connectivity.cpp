@@ -144,8 +144,9 @@ Diagnostic check_faces(uint32_t num_vertices, std::span<const uint32_t> face_siz
 
 // check_faces for an all-quad array: the same answers, without per-face size bookkeeping.
 // A clean face costs one OR of range flags and six comparisons; only a face that fails falls
-// back to the general routine, which then names the problem.
-Diagnostic check_quad_faces(uint32_t num_vertices, std::span<const uint32_t> quads)
+// back to the general routine, which then names the problem. The same pass counts each
+// vertex's halfedges for group_by_lower_vertex (into end[v + 1]), so the corners are read once.
+Diagnostic check_and_count_quads(uint32_t num_vertices, std::span<const uint32_t> quads, std::vector<uint32_t>& end)
 {
     const size_t nf = quads.size() / 4;
     if (nf == 0) return make(Status::empty);
@@ -155,6 +156,8 @@ Diagnostic check_quad_faces(uint32_t num_vertices, std::span<const uint32_t> qua
         d.value = uint32_t(std::min<size_t>(quads.size(), invalid_index));
         return d;
     }
+    end.assign(size_t(num_vertices) + 1, 0);
+    uint32_t* count = end.data() + 1;
     const uint32_t* q = quads.data();
     for (size_t f = 0; f < nf; ++f, q += 4)
     {
@@ -168,6 +171,10 @@ Diagnostic check_quad_faces(uint32_t num_vertices, std::span<const uint32_t> qua
             d.face = uint32_t(f);
             return d;
         }
+        ++count[std::min(a, b)];
+        ++count[std::min(b, c)];
+        ++count[std::min(c, e)];
+        ++count[std::min(e, a)];
     }
     return {};
 }
@@ -246,22 +253,29 @@ void sort_bucket(uint64_t* b, uint64_t* e)
     }
 }
 
-// Groups the halfedges by their lower endpoint with a counting sort: afterwards the halfedges
-// whose lower endpoint is v are bucket[v ? end[v-1] : 0 .. end[v]). Two sequential passes over
-// the corners and scattered but local writes (the endpoints of a face are near one another in
-// any sensibly ordered mesh), where a linked list per vertex would chase a pointer per halfedge.
+// Counts each vertex's halfedges as lower endpoint into end[v + 1], the first half of
+// group_by_lower_vertex.
+template <class Layout>
+void count_by_lower_vertex(uint32_t num_vertices, const Layout& m, std::vector<uint32_t>& end)
+{
+    end.assign(size_t(num_vertices) + 1, 0);
+    uint32_t* count = end.data() + 1;
+    m.for_each_halfedge([count](uint32_t, uint32_t a, uint32_t b) { ++count[std::min(a, b)]; });
+}
+
+// Groups the halfedges by their lower endpoint with a counting sort, from the counts above:
+// afterwards the halfedges whose lower endpoint is v are bucket[v ? end[v-1] : 0 .. end[v]).
+// Sequential passes over the corners and scattered but local writes (the endpoints of a face
+// are near one another in any sensibly ordered mesh), where a linked list per vertex would
+// chase a pointer per halfedge.
 template <class Layout>
 void group_by_lower_vertex(uint32_t num_vertices, const Layout& m, std::vector<uint32_t>& end,
                            std::vector<uint32_t>& bucket)
 {
-    const uint32_t nh = m.num_halfedges();
-    end.assign(size_t(num_vertices) + 1, 0);
-    uint32_t* count = end.data() + 1;
-    m.for_each_halfedge([count](uint32_t, uint32_t a, uint32_t b) { ++count[std::min(a, b)]; });
     for (uint32_t v = 0; v < num_vertices; ++v)
         end[v + 1] += end[v];
     // end[v] is now the first slot of v; filling moves it to the first slot of v + 1.
-    bucket.resize(nh);
+    bucket.resize(m.num_halfedges());
     uint32_t* slot = end.data();
     uint32_t* out = bucket.data();
     m.for_each_halfedge([slot, out](uint32_t h, uint32_t a, uint32_t b) { out[slot[std::min(a, b)]++] = h; });
@@ -408,17 +422,26 @@ Diagnostic check_vertex_fans(uint32_t num_vertices, const Layout& m, const std::
 
 // Connected components of the dual graph: a union-find over faces, joined across every edge
 // in face order. Unlike a breadth-first search, this reads the twin table in memory order.
-template <class Layout>
-Diagnostic check_connected(const Layout& m, const std::vector<uint32_t>& twin)
+// Only earlier faces have been joined when face f comes up, so f is still a root of its own
+// and one find per neighbour suffices. visit(h, twin[h]) sees every halfedge in order, for a
+// caller that wants one more pass over the twins without reading them again.
+template <class Layout, class Visit>
+Diagnostic check_connected(const Layout& m, const std::vector<uint32_t>& twin, Visit&& visit)
 {
     const uint32_t nf = m.num_faces();
     detail::UnionFind parts(nf);
     for (uint32_t f = 0; f < nf; ++f)
+    {
+        uint32_t root = f;
         for (uint32_t h = m.begin(f); h < m.end(f); ++h)
         {
-            const uint32_t g = m.face(twin[h]);
-            if (g < f) parts.join(f, g);
+            const uint32_t t = twin[h];
+            visit(h, t);
+            const uint32_t g = m.face(t);
+            if (g >= f) continue;
+            if (const uint32_t r = parts.find(g); r != root) root = parts.link(root, r);
         }
+    }
     if (parts.sets() < 2) return {};
     Diagnostic d = make(Status::disconnected);
     d.value = parts.sets();
@@ -428,18 +451,18 @@ Diagnostic check_connected(const Layout& m, const std::vector<uint32_t>& twin)
     return d;
 }
 
-// The topology checks in their documented order. `end` and `bucket` are scratch space; the
-// caller may pass buffers it will reuse.
-template <class Layout>
+// The checks after the per-face ones, in their documented order, once count_by_lower_vertex
+// (or check_and_count_quads) has filled `end`. `bucket` is scratch space.
+template <class Layout, class Visit>
 Diagnostic check_topology(uint32_t num_vertices, const Layout& m, std::vector<uint32_t>& twin,
-                          std::vector<uint32_t>& end, std::vector<uint32_t>& bucket)
+                          std::vector<uint32_t>& end, std::vector<uint32_t>& bucket, Visit&& visit)
 {
     group_by_lower_vertex(num_vertices, m, end, bucket);
     Diagnostic d = match_edges(num_vertices, m, end, bucket, twin);
     if (!d.ok()) return d;
     d = check_vertex_fans(num_vertices, m, twin);
     if (!d.ok()) return d;
-    return check_connected(m, twin);
+    return check_connected(m, twin, visit);
 }
 
 } // namespace
@@ -457,7 +480,8 @@ Diagnostic validate_polygon_mesh(uint32_t num_vertices, std::span<const uint32_t
         std::fill(m.face_of.begin() + m.first[f], m.face_of.begin() + m.first[f + 1], uint32_t(f));
     }
     std::vector<uint32_t> twin, end, bucket;
-    return check_topology(num_vertices, m, twin, end, bucket);
+    count_by_lower_vertex(num_vertices, m, end);
+    return check_topology(num_vertices, m, twin, end, bucket, [](uint32_t, uint32_t) {});
 }
 
 namespace
@@ -474,22 +498,27 @@ Diagnostic build_from_quads(uint32_t num_vertices, std::vector<uint32_t>&& quads
     // edge_halfedge first serves as the V + 1 bucket ends; reserving its final size up front
     // keeps the later resize from reallocating.
     edge_halfedge.reserve(std::max<size_t>(quads.size() / 2, size_t(num_vertices) + 1));
-    Diagnostic d = check_topology(num_vertices, QuadLayout{quads.data(), uint32_t(quads.size() / 4)}, twin,
-                                  edge_halfedge, edge);
+    Diagnostic d = check_and_count_quads(num_vertices, quads, edge_halfedge);
     if (!d.ok()) return d;
     const uint32_t nh = uint32_t(quads.size());
+    // `edge` holds the bucket of the checks, then the edge ids; `edge_halfedge` the bucket
+    // ends, then each edge's first halfedge. Edges are numbered in halfedge order, so the
+    // union-find of the split walks memory roughly in face order; the numbering rides on the
+    // component check's pass over the twins, when both buffers are free again.
     edge.resize(nh);
-    edge_halfedge.resize(nh / 2);
-    // Edges are numbered in halfedge order, so the union-find of the split walks memory
-    // roughly in face order.
+    edge_halfedge.resize(std::max<size_t>(nh / 2, size_t(num_vertices) + 1));
+    uint32_t* ids = edge.data();
+    uint32_t* first = edge_halfedge.data();
     uint32_t ne = 0;
-    for (uint32_t h = 0; h < nh; ++h)
-        if (const uint32_t t = twin[h]; t > h)
-        {
-            edge[h] = edge[t] = ne;
-            edge_halfedge[ne++] = h;
-        }
+    d = check_topology(num_vertices, QuadLayout{quads.data(), nh / 4}, twin, edge_halfedge, edge,
+                       [ids, first, &ne](uint32_t h, uint32_t t) {
+                           if (t <= h) return;
+                           ids[h] = ids[t] = ne;
+                           first[ne++] = h;
+                       });
+    if (!d.ok()) return d;
     assert(ne == nh / 2);
+    edge_halfedge.resize(nh / 2);
     out.num_vertices = num_vertices;
     out.corners = std::move(quads);
     out.twin = std::move(twin);
@@ -544,7 +573,6 @@ Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> face
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::vector<uint32_t>&& quads, QuadMesh& out)
 {
     Diagnostic d = check_quad_array(quads.size());
-    if (d.ok()) d = check_quad_faces(num_vertices, quads);
     if (d.ok()) return build_from_quads(num_vertices, std::move(quads), out);
     out = QuadMesh{};
     return d;

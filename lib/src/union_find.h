@@ -31,12 +31,19 @@ public:
         a = find(a);
         b = find(b);
         if (a == b) return false;
+        link(a, b);
+        return true;
+    }
+
+    // Joins two distinct roots and returns the root of the union.
+    uint32_t link(uint32_t a, uint32_t b)
+    {
         // Roots store minus the set size: attach the smaller tree under the larger.
         if (parent_[a] > parent_[b]) std::swap(a, b);
         parent_[a] += parent_[b];
         parent_[b] = int32_t(a);
         --sets_delta_;
-        return true;
+        return a;
     }
 
     // Number of sets: n plus the (negative) number of successful joins.
