@@ -52,56 +52,64 @@ bool extract_strip(const QuadMesh& mesh, std::span<const uint8_t> bits, Strip& o
     // the triangle in its quad's winding and GL's first (even) triangle keeps that winding.
     const uint32_t h_start = bit[0] & 1u;
     uint32_t a = corners[h_start], b = corners[(h_start + 1) & 3u];
-    gen[0] = a;
-    gen[1] = b;
-    gl[0] = a;
-    gl[1] = b;
-    size_t ng = 2;
+    *gen++ = a;
+    *gen++ = b;
+    *gl++ = a;
+    *gl++ = b;
 
     // Local slot l = (k - b) mod 4 of halfedge k: slots 0,1 belong to triangle 2f, slots 2,3
-    // to triangle 2f+1, and slot l^1 is the triangle's other original edge.
+    // to triangle 2f+1, and slot l^1 is the triangle's other original edge. That exit is h ^ 1
+    // when b = 0 (slot pairs 0-1, 2-3) and h ^ 3 when b = 1 (pairs 1-2, 3-0).
+    //
+    // Each step of the walk (paper, sec. 5) takes its address from the previous step's load,
+    // so the walk is one dependent chain and runs at the latency of a step. Loading
+    // twin[h ^ (1 + 2b)] would chain two loads per step (the bit, then the twin); loading both
+    // candidates, which lie in h's own face, and choosing with the bit overlaps them (about
+    // 1.4x faster from 10k to 16M faces). Walking several stretches of the cycle at once (say
+    // from both of its ends) did not pay off: with one load per step the loop is nearly as
+    // bound by its stores and its scattered reads of corners, and the extra state and the
+    // joins cost about what the overlap saved.
+    const uint32_t* const ids_end = ids + nt;
     uint32_t h = h_start; // the halfedge through which the current triangle is entered
-    for (uint32_t t = 0; t < nt; ++t)
+    for (;;)
     {
         const uint32_t f = h >> 2;
         const uint32_t bf = bit[f] & 1u;
         const uint32_t l = (h - bf) & 3u;
-        const uint32_t tri = l >> 1;
         const uint32_t* c = corners + 4 * f;
-        const uint32_t base = bf + 2 * tri; // first corner of this triangle in quad winding
+        const uint32_t base = bf + (l & 2u); // first corner of this triangle in quad winding
         const uint32_t v0 = c[base & 3u], v1 = c[(base + 1) & 3u], v2 = c[(base + 2) & 3u];
-        ids[t] = 2 * f + tri;
-        tris[3 * size_t(t) + 0] = v0;
-        tris[3 * size_t(t) + 1] = v1;
-        tris[3 * size_t(t) + 2] = v2;
+        *ids++ = 2 * f + (l >> 1);
+        tris[0] = v0;
+        tris[1] = v1;
+        tris[2] = v2;
+        tris += 3;
 
         // Triangle (v0,v1,v2) has original edges v0v1 (even slot) and v1v2 (odd slot): the
         // apex is v1, and the new vertex is the one not on the entry edge.
         const uint32_t cvert = (l & 1u) ? v0 : v2;
-        gen[size_t(t) + 2] = cvert;
-        const uint32_t exit_h = 4 * f + (((l ^ 1u) + bf) & 3u);
-        if (t + 1 < nt)
+        *gen++ = cvert;
+        const uint32_t next1 = twin[h ^ 1u], next3 = twin[h ^ 3u];
+        h = bf ? next3 : next1;
+        if (ids == ids_end)
         {
-            // The window (a,b) is the entry edge; it becomes (apex, c). Keeping a is a swap,
-            // written as ...a,b,a,c: one degenerate triangle, then (b,a,c).
-            const uint8_t s = v1 == a ? 1 : 0;
-            swaps[t] = s;
-            gl[ng] = a;
-            ng += s;
-            gl[ng++] = cvert;
-            a = v1;
-            b = cvert;
+            *gl++ = cvert;
+            break;
         }
-        else
-        {
-            gl[ng++] = cvert;
-            // The last triangle must leave across the edge triangle 0 was entered by.
-            if (twin[exit_h] != h_start) return false;
-        }
-        h = twin[exit_h];
-        if (t + 1 < nt && h == h_start) return false; // closed early: more than one cycle
+
+        // The window (a,b) is the entry edge; it becomes (apex, c). Keeping a is a swap,
+        // written as ...a,b,a,c: one degenerate triangle, then (b,a,c).
+        const uint32_t s = v1 == a ? 1 : 0;
+        *swaps++ = uint8_t(s);
+        gl[0] = a;
+        gl += s;
+        *gl++ = cvert;
+        a = v1;
+        if (h == h_start) return false; // closed early: more than one cycle
     }
-    out.gl.resize(ng);
+    // The last triangle must leave across the edge triangle 0 was entered by.
+    if (h != h_start) return false;
+    out.gl.resize(size_t(gl - out.gl.data()));
     return true;
 }
 
