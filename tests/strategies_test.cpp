@@ -51,7 +51,8 @@ TEST_CASE("run_strategy: every strategy gives a valid single strip on every mesh
                     o.traversal = tr;
                     o.cache_size = k;
                     o.seed = 3;
-                    const StrategyResult r = run_strategy(mesh, o);
+                    StrategyResult r = run_strategy(mesh, o);
+                    add_diagonal_statistics(mesh, r);
                     REQUIRE(r.bits.size() == mesh.num_faces());
                     CHECK(r.split.cycles_after_join == 1);
                     CHECK(r.min_flip_set == s);

@@ -125,7 +125,6 @@ StrategyResult cache_strategy(const QuadMesh& mesh, uint32_t cache_size)
             const SplitStats again = hamiltonian_split(mesh, check);
             if (again.cycles_before_join != 1 || check != result.bits)
                 result.bits = before, result.improved_pairs = 0;
-            result.components = diagonal_components(mesh, result.bits);
         }
     }
     return result;

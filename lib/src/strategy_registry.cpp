@@ -59,11 +59,15 @@ StrategyResult finish_split(const QuadMesh& mesh, DiagonalChoice choice, std::st
             r.fell_back = true;
         }
     }
+    return r;
+}
+
+void add_diagonal_statistics(const QuadMesh& mesh, StrategyResult& r)
+{
     r.components = diagonal_components(mesh, r.bits);
     // A single cycle cuts D into C = 1 + two_colourable components (sec. 6.1-6.2), so C + F - V
     // comes from the split itself without colouring the mesh again.
     r.min_flip_set = r.components + mesh.num_faces() - used_vertex_count(mesh);
-    return r;
 }
 
 StrategyResult run_strategy(const QuadMesh& mesh, const StrategyOptions& o)

@@ -132,6 +132,7 @@ OrderResult run_ours(const QuadMesh& mesh, const OurStrategy& s, unsigned reps)
               });
     const std::string problem = verify_strip(mesh, strip.generalized, strip.swaps, strip.gl, strip.closed);
     if (!problem.empty()) throw std::logic_error(s.label + ": " + problem);
+    add_diagonal_statistics(mesh, res);
     measure_acmr(strip.triangles, mesh.num_vertices, r.acmr);
     const double t = strip.num_triangles();
     r.indices_per_triangle = double(strip.gl.size()) / t;
@@ -213,7 +214,7 @@ struct Throughput
     Stage conn_fresh{"connectivity (build_quad_mesh), fresh QuadMesh"};
     Stage conn_reused{"connectivity (build_quad_mesh), rebuilt into the same QuadMesh"};
     Stage split_random{"split: random diagonals + PartitionEdges + JoinCycles over S = F (the paper's split)"};
-    Stage split_default{"split: default strategy (bands), as run_strategy with its D statistics"};
+    Stage split_default{"split: default strategy (bands)"};
     Stage strip_fresh{"strip (extract_strip), fresh Strip"};
     Stage strip_reused{"strip (extract_strip), into the same Strip"};
     std::vector<const Stage*> all() const
@@ -238,7 +239,7 @@ Throughput measure_throughput(unsigned reps)
         timed(t.conn_reused.wall, t.conn_reused.cpu, [&] { build(reused_mesh); });
         StrategyResult res;
         timed(t.split_default.wall, t.split_default.cpu, [&] { res = run_strategy(mesh, StrategyOptions{}); });
-        // The split alone, as issue 2 defines it: run_strategy also reports D's components.
+        // The paper's split alone, as issue 2 defines it.
         std::vector<uint8_t> bits;
         timed(t.split_random.wall, t.split_random.cpu, [&] {
             bits = random_diagonals(mesh.num_faces(), 1);

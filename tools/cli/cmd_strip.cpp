@@ -59,6 +59,8 @@ PartResult strip_part(const StripOptions& o, const PolyMesh& poly, StageTimes& t
     if (!extract_strip(mesh, r.chosen.bits, r.strip))
         throw Error(exit_internal, o.input + ": the split does not define a single cycle");
     t.strip += stage.lap();
+    add_diagonal_statistics(mesh, r.chosen);
+    t.analysis += stage.lap();
     return r;
 }
 

@@ -164,8 +164,8 @@ struct StrategyResult
     std::vector<uint8_t> bits;     // a single Hamiltonian cycle
     SplitStats split;              // of the final hamiltonian_split (flips include fallback)
     uint32_t flip_candidates = 0;  // |S| the strategy proposed (F when it proposed S = F)
-    uint32_t min_flip_set = 0;     // C + F - V
-    uint32_t components = 0;       // components of D after the split
+    uint32_t min_flip_set = 0;     // C + F - V (add_diagonal_statistics; 0 until then)
+    uint32_t components = 0;       // components of D after the split (add_diagonal_statistics)
     bool fell_back = false;        // S did not suffice; JoinCycles then ran over every face
     uint32_t improved_pairs = 0;   // cache: pairs of flips the local improvement pass kept (each
                                    // changes two faces after the split; not counted in split.flips)
@@ -184,5 +184,10 @@ StrategyResult run_strategy(const QuadMesh& mesh, const StrategyOptions& options
 
 // Splits with the choice's candidates, then over all faces if cycles remain. O(F).
 StrategyResult finish_split(const QuadMesh& mesh, DiagonalChoice choice, std::string name);
+
+// Fills r.components (C, D's components after the split) and r.min_flip_set (C + F - V): the
+// sec. 6 statistics, measured, not taken from the theorem. O(F), a union-find over vertices:
+// about as much as the split itself, so run_strategy leaves it to callers that report them.
+void add_diagonal_statistics(const QuadMesh& mesh, StrategyResult& r);
 
 } // namespace hamstrip
