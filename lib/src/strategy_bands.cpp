@@ -74,6 +74,16 @@ struct Adjacency
     }
 };
 
+// A hint to the memory system, with no effect on results; a no-op where the compiler has none.
+inline void prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    __builtin_prefetch(p);
+#else
+    (void)p;
+#endif
+}
+
 // Breadth-first levels from `source` into `level` (all invalid_index on entry); returns whether
 // an edge joins two equal levels.
 bool bfs(const Adjacency& adj, uint32_t source, std::vector<uint32_t>& level, std::vector<uint32_t>& queue)
@@ -88,6 +98,13 @@ bool bfs(const Adjacency& adj, uint32_t source, std::vector<uint32_t>& level, st
     bool equal = false;
     for (size_t qi = 0; qi < tail; ++qi)
     {
+        // The queue holds the vertices visited next, and a far-vertex search visits the mesh in
+        // level order, far from memory order: every vertex misses the cache twice in a
+        // dependent chain, start[v] and then nbr[start[v]]. Loading each link a fixed distance
+        // ahead overlaps those misses (measured, thread CPU time per search: 1000 x 1000 torus
+        // 75 -> 33 ms, 4000 x 4000 torus 3.3 -> 1.2 s; a third stage for lv[w] gained nothing).
+        if (qi + 32 < tail) prefetch(start + q[qi + 32]);
+        if (qi + 16 < tail) prefetch(nbr + start[q[qi + 16]]);
         const uint32_t v = q[qi], l = lv[v];
         for (uint32_t i = start[v], e = start[v + 1]; i < e; ++i)
         {
