@@ -2,6 +2,7 @@
 // (orientation, Euler characteristic, genus, 2-colourability) on meshes whose answers are known.
 #include "test_support.h"
 
+#include <numeric>
 #include <sys/mman.h>
 
 using namespace hamstrip;
@@ -240,4 +241,114 @@ TEST_CASE("analyze_mesh: tori, Klein bottles, cubes and genus-g surfaces", "[con
         CHECK_FALSE(r.consistently_oriented);
         CHECK(!consistent_orientation(test::quad_mesh(t)).empty());
     }
+}
+
+namespace
+{
+
+// Figure 9 as the paper states it, kept independent of the library: colour by breadth-first
+// depth parity from the lowest used vertex, over an adjacency built from the face list; empty
+// when an edge joins equal colours.
+std::vector<uint8_t> bfs_colouring(const QuadMesh& m)
+{
+    std::vector<std::vector<uint32_t>> nbr(m.num_vertices);
+    for (uint32_t h = 0; h < m.num_halfedges(); ++h)
+        nbr[m.from(h)].push_back(m.to(h)), nbr[m.to(h)].push_back(m.from(h));
+    std::vector<uint8_t> colour(m.num_vertices, 2);
+    for (uint32_t root = 0; root < m.num_vertices; ++root)
+    {
+        if (colour[root] != 2 || nbr[root].empty()) continue;
+        colour[root] = 0;
+        std::vector<uint32_t> queue = {root};
+        for (size_t i = 0; i < queue.size(); ++i)
+            for (uint32_t w : nbr[queue[i]])
+                if (colour[w] == 2)
+                    colour[w] = uint8_t(colour[queue[i]] ^ 1u), queue.push_back(w);
+                else if (colour[w] == colour[queue[i]])
+                    return {};
+    }
+    for (uint8_t& c : colour)
+        c = c == 2 ? 0 : c;
+    return colour;
+}
+
+// Face flips by breadth-first search from face 0; empty when the surface is not orientable.
+std::vector<uint8_t> bfs_orientation(const QuadMesh& m)
+{
+    std::vector<uint8_t> flip(m.num_faces(), 2);
+    flip[0] = 0;
+    std::vector<uint32_t> queue = {0};
+    for (size_t i = 0; i < queue.size(); ++i)
+        for (uint32_t k = 0; k < 4; ++k)
+        {
+            const uint32_t h = 4 * queue[i] + k, g = m.twin[h] >> 2;
+            const uint8_t want = uint8_t(flip[queue[i]] ^ (m.from(m.twin[h]) == m.from(h) ? 1u : 0u));
+            if (flip[g] == 2)
+                flip[g] = want, queue.push_back(g);
+            else if (flip[g] != want)
+                return {};
+        }
+    return flip;
+}
+
+// Vertex relabelling, face order, corner rotation and, with probability 1/2 per face, reversal.
+PolyMesh shuffled(const PolyMesh& in, std::mt19937_64& rng)
+{
+    const uint32_t nv = in.num_vertices(), nf = in.num_faces();
+    std::vector<uint32_t> perm(nv), order(nf);
+    std::iota(perm.begin(), perm.end(), 0u);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    std::iota(order.begin(), order.end(), 0u);
+    std::shuffle(order.begin(), order.end(), rng);
+    PolyMesh out;
+    out.positions.assign(3 * size_t(nv), 0.0);
+    for (uint32_t f : order)
+    {
+        const uint32_t r = uint32_t(rng() % 4), rev = uint32_t(rng() & 1u);
+        out.face_sizes.push_back(4);
+        for (uint32_t k = 0; k < 4; ++k)
+            out.indices.push_back(perm[in.indices[4 * f + (rev ? 4 - k + r : k + r) % 4]]);
+    }
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("two_coloring and consistent_orientation equal a breadth-first search (figure 9)", "[connectivity]")
+{
+    std::vector<std::pair<std::string, PolyMesh>> meshes;
+    for (uint32_t n = 3; n <= 9; ++n)
+        for (uint32_t m = 3; m <= 9; m += 3)
+            meshes.emplace_back("torus " + std::to_string(n) + "x" + std::to_string(m), make_torus(n, m));
+    for (uint32_t n : {4u, 5u, 6u})
+        meshes.emplace_back("klein " + std::to_string(n) + "x7", make_klein(n, 7));
+    for (uint32_t l = 0; l <= 3; ++l)
+        meshes.emplace_back("cube " + std::to_string(l), make_cube(l));
+    for (uint32_t g : {2u, 3u})
+        meshes.emplace_back("genus " + std::to_string(g), make_genus(g));
+    std::mt19937_64 rng(20261216);
+    size_t colourable = 0, orientable = 0, checked = 0;
+    for (const auto& [name, poly] : meshes)
+        for (int trial = 0; trial < 4; ++trial)
+        {
+            INFO(name << ", trial " << trial);
+            const QuadMesh m = test::quad_mesh(trial == 0 ? poly : shuffled(poly, rng));
+            const std::vector<uint8_t> colour = two_coloring(m);
+            CHECK(colour == bfs_colouring(m));
+            for (uint32_t h = 0; h < m.num_halfedges() && !colour.empty(); ++h)
+                REQUIRE(colour[m.from(h)] != colour[m.to(h)]);
+            const std::vector<uint8_t> flip = consistent_orientation(m);
+            CHECK(flip == bfs_orientation(m));
+            // The flips make every edge run opposite ways in its two faces.
+            for (uint32_t h = 0; h < m.num_halfedges() && !flip.empty(); ++h)
+                REQUIRE((m.twin_same_direction(h) ? 1 : 0) == (flip[h >> 2] ^ flip[m.twin[h] >> 2]));
+            colourable += !colour.empty();
+            orientable += !flip.empty();
+            ++checked;
+        }
+    // Both answers occur, so neither branch goes untested.
+    CHECK(colourable > 0);
+    CHECK(colourable < checked);
+    CHECK(orientable > 0);
+    CHECK(orientable < checked);
 }

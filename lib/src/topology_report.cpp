@@ -1,6 +1,7 @@
 // Topological facts about a validated quad mesh: orientation, Euler characteristic, genus and
 // 2-colourability of the vertex graph (paper, sec. 6.2, figure 9).
 #include "hamstrip/hamstrip.h"
+#include "parity_union_find.h"
 
 #include <algorithm>
 #include <numeric>
@@ -8,83 +9,57 @@
 namespace hamstrip
 {
 
+namespace
+{
+
+// The bits of a solved parity system, normalised per set so that its lowest element has bit 0:
+// the answer a breadth-first search from that element would give. `member` says which elements
+// take part; the others get 0.
+template <class Member>
+std::vector<uint8_t> normalised_bits(detail::ParityUnionFind& sets, uint32_t n, Member&& member)
+{
+    std::vector<uint8_t> out(n, 0), root_bit(n, 2); // 2: the set's lowest element not seen yet
+    for (uint32_t x = 0; x < n; ++x)
+        if (member(x))
+        {
+            const auto [root, bit] = sets.find(x);
+            if (root_bit[root] == 2) root_bit[root] = bit;
+            out[x] = uint8_t(bit ^ root_bit[root]);
+        }
+    return out;
+}
+
+} // namespace
+
 std::vector<uint8_t> consistent_orientation(const QuadMesh& mesh)
 {
-    // BFS over faces: a twin running the same direction means the neighbour must be reversed
-    // relative to this face. A contradiction proves the surface non-orientable.
+    // Across each edge, the two faces need opposite flips exactly when the twin runs the same
+    // way. A parity union-find over the edges in memory order solves that system; a
+    // contradiction proves the surface non-orientable. The flips are relative to face 0.
     const uint32_t nf = mesh.num_faces();
-    std::vector<uint8_t> flip(nf, 0), seen(nf, 0);
-    std::vector<uint32_t> queue;
-    queue.reserve(nf);
-    seen[0] = 1;
-    queue.push_back(0);
-    for (size_t qi = 0; qi < queue.size(); ++qi)
-    {
-        const uint32_t f = queue[qi];
-        for (uint32_t h = 4 * f; h < 4 * f + 4; ++h)
-        {
-            const uint32_t g = mesh.twin[h] >> 2;
-            const uint8_t want = uint8_t(flip[f] ^ (mesh.twin_same_direction(h) ? 1u : 0u));
-            if (!seen[g])
-            {
-                seen[g] = 1;
-                flip[g] = want;
-                queue.push_back(g);
-            }
-            else if (flip[g] != want)
-                return {};
-        }
-    }
-    return flip;
+    detail::ParityUnionFind flips(nf);
+    for (uint32_t h : mesh.edge_halfedge)
+        if (!flips.relate(h >> 2, mesh.twin[h] >> 2, mesh.twin_same_direction(h) ? 1u : 0u)) return {};
+    return normalised_bits(flips, nf, [](uint32_t) { return true; });
 }
 
 std::vector<uint8_t> two_coloring(const QuadMesh& mesh)
 {
-    // Figure 9: colour by BFS depth parity, then look for an edge with equal colours. Every
-    // mesh edge is a face side, so walking the face sides of each vertex's faces suffices;
-    // a vertex-to-halfedge table keeps it linear.
-    const uint32_t nv = mesh.num_vertices, nh = mesh.num_halfedges();
-    std::vector<uint32_t> start(size_t(nv) + 1, 0), out(nh);
-    for (uint32_t h = 0; h < nh; ++h)
-        ++start[mesh.corners[h] + 1];
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    {
-        std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-        for (uint32_t h = 0; h < nh; ++h)
-            out[fill[mesh.corners[h]]++] = h;
-    }
-    std::vector<uint8_t> colour(nv, 2); // 2 = unvisited (also stays 2 for unused vertices)
-    std::vector<uint32_t> queue;
-    queue.reserve(nv);
-    for (uint32_t root = 0; root < nv; ++root)
-    {
-        if (colour[root] != 2 || start[root] == start[root + 1]) continue;
-        colour[root] = 0;
-        queue.assign(1, root);
-        for (size_t qi = 0; qi < queue.size(); ++qi)
-        {
-            const uint32_t v = queue[qi];
-            for (uint32_t i = start[v]; i < start[v + 1]; ++i)
-            {
-                const uint32_t h = out[i];
-                // Both face sides at this corner: the outgoing one and the incoming one.
-                const uint32_t nbrs[2] = {mesh.to(h), mesh.corners[(h & ~3u) | ((h + 3) & 3u)]};
-                for (uint32_t w : nbrs)
-                {
-                    if (colour[w] == 2)
-                    {
-                        colour[w] = uint8_t(colour[v] ^ 1u);
-                        queue.push_back(w);
-                    }
-                    else if (colour[w] == colour[v])
-                        return {};
-                }
-            }
-        }
-    }
-    for (auto& c : colour)
-        if (c == 2) c = 0;
-    return colour;
+    // Figure 9 colours by BFS depth parity and then looks for an edge with equal colours. The
+    // constraints "the ends of an edge differ" give the same colouring through a parity
+    // union-find over the edges in memory order (a contradiction is an odd cycle), without the
+    // search's frontier, which on a large mesh misses the cache at almost every vertex
+    // (measured on the 1000 x 1000 torus: 190-245 ms for the search, 37-50 ms for this). The
+    // colouring of a connected graph is unique up to a swap: the lowest used vertex gets 0, as
+    // the search from it would give; unreferenced vertices get 0.
+    const uint32_t nv = mesh.num_vertices;
+    detail::ParityUnionFind colours(nv);
+    for (uint32_t h : mesh.edge_halfedge)
+        if (!colours.relate(mesh.from(h), mesh.to(h), 1)) return {};
+    std::vector<uint8_t> used(nv, 0);
+    for (uint32_t v : mesh.corners)
+        used[v] = 1;
+    return normalised_bits(colours, nv, [&](uint32_t v) { return used[v] != 0; });
 }
 
 MeshReport analyze_mesh(const QuadMesh& mesh)
