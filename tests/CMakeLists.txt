@@ -4,6 +4,13 @@ find_package(meshoptimizer REQUIRED) # meshopt_crosscheck_test: the FIFO simulat
 include(Catch)
 file(GLOB HAMSTRIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(hamstrip_tests main.cpp ${HAMSTRIP_TEST_SOURCES})
+# main.cpp is Catch's own session and reporters, not hamstrip code: it needs no optimisation,
+# and the sanitizer build leaves it uninstrumented (it was that build's slowest file: 212 s).
+if(HAMSTRIP_SANITIZE)
+  set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-O1;-g0;-fno-sanitize=all")
+else()
+  set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-O1")
+endif()
 target_link_libraries(hamstrip_tests PRIVATE hamstrip::core hamstrip::subdiv hamstrip_io Catch2::Catch2 meshoptimizer::meshoptimizer)
 target_compile_definitions(hamstrip_tests PRIVATE
   HAMSTRIP_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models"

@@ -229,11 +229,19 @@ TEST_CASE("subdivision: bundled cages, including triangle and pentagon cages fro
         check_pipeline({name, bundled(name)}, 4);
 }
 
-TEST_CASE("subdivision: closed shapes of OpenSubdiv's regression suite", "[subdivision]")
+namespace
 {
-    uint32_t tried = 0;
+
+// The closed shapes of OpenSubdiv's regression suite whose position in the sorted listing has
+// the given parity, through the whole pipeline. Two halves, so that ctest runs them on two cores
+// (the suite is the longest test, about 5 minutes under the sanitizers). Returns how many shapes
+// refine_uniform accepted.
+uint32_t check_osd_regression_half(uint32_t parity)
+{
+    uint32_t tried = 0, index = 0;
     for (const auto& path : test::shared_models("osd_regression"))
     {
+        if (index++ % 2 != parity) continue;
         io::ReadResult r = io::read_mesh(path.string());
         if (!r.ok) continue;
         // Only what refine_uniform accepts as a cage: closed, connected, manifold.
@@ -244,8 +252,27 @@ TEST_CASE("subdivision: closed shapes of OpenSubdiv's regression suite", "[subdi
         ++tried;
         check_pipeline({path.filename().string(), std::move(r.mesh)}, 4);
     }
-    if (std::filesystem::is_directory(std::filesystem::path(HAMSTRIP_SHARED_MODELS) / "osd_regression"))
-        CHECK(tried >= 20); // the suite has about 30 closed, connected shapes
+    return tried;
+}
+
+bool have_osd_regression()
+{
+    return std::filesystem::is_directory(std::filesystem::path(HAMSTRIP_SHARED_MODELS) / "osd_regression");
+}
+
+} // namespace
+
+// The suite has about 30 closed, connected shapes, so each half holds at least 10.
+TEST_CASE("subdivision: closed shapes of OpenSubdiv's regression suite: even half", "[subdivision]")
+{
+    const uint32_t tried = check_osd_regression_half(0);
+    if (have_osd_regression()) CHECK(tried >= 10);
+}
+
+TEST_CASE("subdivision: closed shapes of OpenSubdiv's regression suite: odd half", "[subdivision]")
+{
+    const uint32_t tried = check_osd_regression_half(1);
+    if (have_osd_regression()) CHECK(tried >= 10);
 }
 
 TEST_CASE("subdivision: the fine level field is the coarse one doubled", "[subdivision]")
