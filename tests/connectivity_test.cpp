@@ -326,6 +326,16 @@ TEST_CASE("two_coloring and consistent_orientation equal a breadth-first search 
         meshes.emplace_back("cube " + std::to_string(l), make_cube(l));
     for (uint32_t g : {2u, 3u})
         meshes.emplace_back("genus " + std::to_string(g), make_genus(g));
+    // Unreferenced vertices (kept by build_quad_mesh) get colour 0 and are not the lowest vertex
+    // whose colour is fixed: vertex 0 and one past the end unused.
+    for (uint32_t n : {4u, 5u})
+    {
+        PolyMesh t = make_torus(n, 6);
+        for (uint32_t& i : t.indices)
+            ++i;
+        t.positions.insert(t.positions.end(), 6, 0.0);
+        meshes.emplace_back("torus " + std::to_string(n) + "x6 with unused vertices", std::move(t));
+    }
     std::mt19937_64 rng(20261216);
     size_t colourable = 0, orientable = 0, checked = 0;
     for (const auto& [name, poly] : meshes)

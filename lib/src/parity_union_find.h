@@ -55,9 +55,6 @@ public:
         return true;
     }
 
-    // x's bit relative to its root.
-    uint8_t bit(uint32_t x) { return find(x).second; }
-
 private:
     std::vector<uint32_t> parent_, size_;
     std::vector<uint8_t> bit_;

@@ -4,7 +4,6 @@
 #include "parity_union_find.h"
 
 #include <algorithm>
-#include <numeric>
 
 namespace hamstrip
 {
@@ -13,19 +12,17 @@ namespace
 {
 
 // The bits of a solved parity system, normalised per set so that its lowest element has bit 0:
-// the answer a breadth-first search from that element would give. `member` says which elements
-// take part; the others get 0.
-template <class Member>
-std::vector<uint8_t> normalised_bits(detail::ParityUnionFind& sets, uint32_t n, Member&& member)
+// the answer a breadth-first search from that element would give. An element no constraint
+// names is a set of its own and gets 0.
+std::vector<uint8_t> normalised_bits(detail::ParityUnionFind& sets, uint32_t n)
 {
     std::vector<uint8_t> out(n, 0), root_bit(n, 2); // 2: the set's lowest element not seen yet
     for (uint32_t x = 0; x < n; ++x)
-        if (member(x))
-        {
-            const auto [root, bit] = sets.find(x);
-            if (root_bit[root] == 2) root_bit[root] = bit;
-            out[x] = uint8_t(bit ^ root_bit[root]);
-        }
+    {
+        const auto [root, bit] = sets.find(x);
+        if (root_bit[root] == 2) root_bit[root] = bit;
+        out[x] = uint8_t(bit ^ root_bit[root]);
+    }
     return out;
 }
 
@@ -40,7 +37,7 @@ std::vector<uint8_t> consistent_orientation(const QuadMesh& mesh)
     detail::ParityUnionFind flips(nf);
     for (uint32_t h : mesh.edge_halfedge)
         if (!flips.relate(h >> 2, mesh.twin[h] >> 2, mesh.twin_same_direction(h) ? 1u : 0u)) return {};
-    return normalised_bits(flips, nf, [](uint32_t) { return true; });
+    return normalised_bits(flips, nf);
 }
 
 std::vector<uint8_t> two_coloring(const QuadMesh& mesh)
@@ -51,15 +48,12 @@ std::vector<uint8_t> two_coloring(const QuadMesh& mesh)
     // search's frontier, which on a large mesh misses the cache at almost every vertex
     // (measured on the 1000 x 1000 torus: 190-245 ms for the search, 37-50 ms for this). The
     // colouring of a connected graph is unique up to a swap: the lowest used vertex gets 0, as
-    // the search from it would give; unreferenced vertices get 0.
+    // the search from it would give; unreferenced vertices, on no edge, get 0.
     const uint32_t nv = mesh.num_vertices;
     detail::ParityUnionFind colours(nv);
     for (uint32_t h : mesh.edge_halfedge)
         if (!colours.relate(mesh.from(h), mesh.to(h), 1)) return {};
-    std::vector<uint8_t> used(nv, 0);
-    for (uint32_t v : mesh.corners)
-        used[v] = 1;
-    return normalised_bits(colours, nv, [&](uint32_t v) { return used[v] != 0; });
+    return normalised_bits(colours, nv);
 }
 
 MeshReport analyze_mesh(const QuadMesh& mesh)
