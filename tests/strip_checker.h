@@ -106,7 +106,7 @@ inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstri
     if (gpu.size() != nt) return "GL strip decodes to " + std::to_string(gpu.size()) + " triangles";
     if (s.triangles.size() != 3 * nt) return "triangle list has the wrong length";
 
-    std::map<size_t, std::pair<int, int>> used; // face -> (diagonal, count)
+    std::map<size_t, std::pair<int, int>> used; // face -> (diagonal, halves seen: bit 0 h0, bit 1 h1)
     for (size_t t = 0; t < nt; ++t)
     {
         const Tri listed{s.triangles[3 * t], s.triangles[3 * t + 1], s.triangles[3 * t + 2]};
@@ -118,17 +118,18 @@ inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstri
         for (auto [f, d] : it->second)
         {
             auto& u = used[f];
-            if (u.second == 0 || (u.first == d && u.second == 1))
+            if (u.second == 0 || u.first == d)
             {
                 // The listed triangle must keep its quad's winding: it is a rotation of the
-                // quad's own half.
+                // quad's own half. Each half counts once: the same half twice is not a cover.
                 const uint32_t* q = quads.data() + 4 * f;
                 const Tri h0 = d == 0 ? Tri{q[0], q[1], q[2]} : Tri{q[1], q[2], q[3]};
                 const Tri h1 = d == 0 ? Tri{q[2], q[3], q[0]} : Tri{q[3], q[0], q[1]};
-                if (!cyclic_equal(listed, h0) && !cyclic_equal(listed, h1)) continue;
+                const int half = cyclic_equal(listed, h0) ? 1 : cyclic_equal(listed, h1) ? 2 : 0;
+                if (half == 0 || (u.second & half)) continue;
                 if (oriented && !cyclic_equal(gpu[t], h0) && !cyclic_equal(gpu[t], h1))
                     return "GL triangle " + std::to_string(t) + " has the wrong winding";
-                u = {d, u.second + 1};
+                u = {d, u.second | half};
                 placed = true;
                 break;
             }
@@ -139,7 +140,7 @@ inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstri
     }
     if (used.size() != nf) return "not every quad is covered";
     for (auto& [f, u] : used)
-        if (u.second != 2) return "quad " + std::to_string(f) + " is not covered by two triangles";
+        if (u.second != 3) return "quad " + std::to_string(f) + " is not covered by both of its triangles";
     if (!s.closed) return "strip is not closed";
     if (!shares_edge(gen.back(), gen.front())) return "last and first triangles share no original edge";
     const Tri& last = gen.back();

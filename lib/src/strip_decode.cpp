@@ -74,6 +74,30 @@ bool is_face_side(const QuadMesh& mesh, uint32_t f, uint32_t u, uint32_t v)
     return false;
 }
 
+// Faces around each vertex: face[start[v] .. start[v + 1]) in increasing face order, a face
+// listed once per corner.
+struct VertexFaces
+{
+    std::vector<uint32_t> start, face;
+
+    explicit VertexFaces(const QuadMesh& mesh)
+    {
+        const uint32_t nv = mesh.num_vertices, nh = mesh.num_halfedges();
+        const uint32_t* corners = mesh.corners.data();
+        start.assign(size_t(nv) + 2, 0);
+        face.resize(nh);
+        for (uint32_t h = 0; h < nh; ++h)
+            ++start[size_t(corners[h]) + 2];
+        for (uint32_t v = 0; v < nv; ++v)
+            start[v + 2] += start[v + 1];
+        uint32_t* fill = start.data() + 1; // fill[v] runs from start[v] to start[v + 1]
+        for (uint32_t h = 0; h < nh; ++h)
+            face[fill[corners[h]]++] = h >> 2;
+        start.pop_back();
+    }
+    uint32_t degree(uint32_t v) const { return start[v + 1] - start[v]; }
+};
+
 } // namespace
 
 std::string verify_strip(const QuadMesh& mesh, std::span<const uint32_t> generalized,
@@ -94,28 +118,16 @@ std::string verify_strip(const QuadMesh& mesh, std::span<const uint32_t> general
     std::vector<uint32_t> tris;
     decode_generalized(generalized, swaps, tris);
 
-    // Every candidate triangle of every face (both diagonals), keyed by its sorted vertices.
-    struct Candidate
-    {
-        Triple key;
-        uint32_t face;
-        uint8_t bit;
-    };
-    std::vector<Candidate> cand;
-    cand.reserve(size_t(4) * nf);
-    for (uint32_t f = 0; f < nf; ++f)
-        for (uint8_t bit = 0; bit < 2; ++bit)
-        {
-            uint32_t t0[3], t1[3];
-            face_triangles(mesh, f, bit, t0, t1);
-            cand.push_back({sorted3(t0[0], t0[1], t0[2]), f, bit});
-            cand.push_back({sorted3(t1[0], t1[1], t1[2]), f, bit});
-        }
-    std::sort(cand.begin(), cand.end(), [](const Candidate& x, const Candidate& y) {
-        return x.key != y.key ? x.key < y.key : x.face < y.face;
-    });
-
-    // Per face: the diagonal used (2 = none yet) and how many of its triangles were seen.
+    // The faces around each vertex, in face order (a counting sort of the corners). Three
+    // distinct corners of a quad are always half of one of its two splits, so a triangle is
+    // looked up among the faces of its least-shared vertex: linear time, where sorting all 4F
+    // candidate triangles took O(F log F) and a cache miss per binary-search step (about 0.7 s
+    // for 270k quads).
+    const VertexFaces around(mesh);
+    // Per face: the diagonal used (2 = none yet) and which of its two halves were seen (bit 0:
+    // the half without corner b + 3, bit 1: the half without corner b + 1). Counting halves
+    // instead would accept a strip that runs twice around a cycle holding one half of every
+    // quad: 2F triangles, two per quad, consecutive ones sharing original edges, and closed.
     std::vector<uint8_t> diag(nf, 2), seen(nf, 0);
     std::vector<uint32_t> face_of(nt);
     for (size_t t = 0; t < nt; ++t)
@@ -123,16 +135,29 @@ std::string verify_strip(const QuadMesh& mesh, std::span<const uint32_t> general
         const uint32_t* v = tris.data() + 3 * t;
         if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2])
             return "triangle " + to_string(t) + " is degenerate";
-        const Triple key = sorted3(v[0], v[1], v[2]);
-        auto it = std::lower_bound(cand.begin(), cand.end(), key,
-                                   [](const Candidate& c, const Triple& k) { return c.key < k; });
+        uint32_t p = v[0];
+        if (around.degree(v[1]) < around.degree(p)) p = v[1];
+        if (around.degree(v[2]) < around.degree(p)) p = v[2];
+        // Faces holding all three vertices, lowest face first; each has exactly one candidate
+        // half with these vertices, the one without its fourth corner k, on diagonal bit
+        // b = 1 - (k & 1) (face_triangles: bit b leaves out corner b + 3, then b + 1).
         bool placed = false;
-        for (; it != cand.end() && it->key == key && !placed; ++it)
+        for (uint32_t i = around.start[p]; i < around.start[p + 1] && !placed; ++i)
         {
-            const uint32_t f = it->face;
-            if (seen[f] >= 2 || (diag[f] != 2 && diag[f] != it->bit)) continue;
-            diag[f] = it->bit;
-            ++seen[f];
+            const uint32_t f = around.face[i];
+            const uint32_t* c = mesh.corners.data() + 4 * f;
+            uint32_t matched = 0, missing = 0;
+            for (uint32_t k = 0; k < 4; ++k)
+            {
+                const bool in = c[k] == v[0] || c[k] == v[1] || c[k] == v[2];
+                matched += in;
+                if (!in) missing = k;
+            }
+            const uint8_t bit = uint8_t(1u - (missing & 1u));
+            const uint8_t half = uint8_t(missing == ((bit + 3u) & 3u) ? 1u : 2u);
+            if (matched != 3 || (seen[f] & half) || (diag[f] != 2 && diag[f] != bit)) continue;
+            diag[f] = bit;
+            seen[f] |= half;
             face_of[t] = f;
             placed = true;
         }
