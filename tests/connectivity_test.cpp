@@ -126,8 +126,11 @@ TEST_CASE("build_quad_mesh: rebuilding into the same QuadMesh equals a fresh bui
     // The builder reuses the buffers `out` holds as scratch space: meshes of growing and
     // shrinking sizes, a failure in between (which must leave `out` empty) and a rebuild from
     // the mesh's own corner array must all give exactly what a fresh QuadMesh gets.
-    const std::vector<PolyMesh> meshes = {make_torus(12, 7), make_cube(3), make_torus(3, 3), make_klein(8, 6),
-                                          make_genus(3), make_cube(1), make_torus(40, 30)};
+    // The 520 x 521 torus takes the large-buffer path (huge pages, lib/src/huge_pages.h) both
+    // when it grows the buffers and when the next, small mesh reuses them.
+    const std::vector<PolyMesh> meshes = {make_torus(12, 7), make_cube(3),       make_torus(3, 3),
+                                          make_klein(8, 6),  make_torus(520, 521), make_genus(3),
+                                          make_cube(1),      make_torus(40, 30)};
     QuadMesh reused;
     for (size_t i = 0; i < meshes.size(); ++i)
     {

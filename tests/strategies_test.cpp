@@ -74,6 +74,44 @@ TEST_CASE("run_strategy: every strategy gives a valid single strip on every mesh
     }
 }
 
+TEST_CASE("run_strategy and extract_strip: large meshes, reused and fresh objects agree", "[strategies]")
+{
+    // Above about 65k faces the core's buffers take the huge-page path (lib/src/huge_pages.h),
+    // which the small meshes above never reach. A Strip reused across growing and shrinking
+    // meshes must hold exactly what a fresh one does, and every strip must verify (the
+    // independent checker's maps would take seconds here; it checks the small meshes above).
+    // The 520 x 521 torus is not 2-colourable (an odd cycle around it), so the general forest
+    // and JoinCycles run; the 514 x 512 Klein bottle is 2-colourable (sec. 6.3).
+    const std::vector<std::pair<std::string, PolyMesh>> meshes = {{"torus 6x5", make_torus(6, 5)},
+                                                                  {"torus 520x521", make_torus(520, 521)},
+                                                                  {"klein 7x5", make_klein(7, 5)},
+                                                                  {"klein 514x512", make_klein(514, 512)},
+                                                                  {"torus 4x4", make_torus(4, 4)}};
+    Strip reused;
+    for (const auto& [name, poly] : meshes)
+    {
+        const QuadMesh mesh = test::quad_mesh(poly);
+        for (const std::string strategy : {"default", "random"})
+        {
+            INFO(name << ", " << strategy);
+            StrategyOptions o;
+            o.name = strategy;
+            const StrategyResult r = run_strategy(mesh, o);
+            REQUIRE(r.split.cycles_after_join == 1);
+            Strip fresh;
+            REQUIRE(extract_strip(mesh, r.bits, fresh));
+            REQUIRE(extract_strip(mesh, r.bits, reused));
+            CHECK(reused.triangle_ids == fresh.triangle_ids);
+            CHECK(reused.triangles == fresh.triangles);
+            CHECK(reused.generalized == fresh.generalized);
+            CHECK(reused.swaps == fresh.swaps);
+            CHECK(reused.gl == fresh.gl);
+            CHECK(verify_strip(mesh, fresh.generalized, fresh.swaps, fresh.gl, fresh.closed).empty());
+            if (strategy == "default") CHECK(r.split.flips <= min_flip_set_size(mesh));
+        }
+    }
+}
+
 TEST_CASE("run_strategy: names, the default and reproducibility", "[strategies]")
 {
     CHECK(is_strategy("default"));

@@ -5,6 +5,7 @@
 // in a face, and never checks again. Orientation is not required (paper, sec. 2.2): twins may
 // run in the same direction, as on a Klein bottle.
 #include "hamstrip/hamstrip.h"
+#include "huge_pages.h"
 #include "union_find.h"
 
 #include <algorithm>
@@ -275,7 +276,7 @@ void group_by_lower_vertex(uint32_t num_vertices, const Layout& m, std::vector<u
     for (uint32_t v = 0; v < num_vertices; ++v)
         end[v + 1] += end[v];
     // end[v] is now the first slot of v; filling moves it to the first slot of v + 1.
-    bucket.resize(m.num_halfedges());
+    detail::resize_huge(bucket, m.num_halfedges());
     uint32_t* slot = end.data();
     uint32_t* out = bucket.data();
     m.for_each_halfedge([slot, out](uint32_t h, uint32_t a, uint32_t b) { out[slot[std::min(a, b)]++] = h; });
@@ -290,7 +291,7 @@ template <class Layout>
 Diagnostic match_edges(uint32_t num_vertices, const Layout& m, const std::vector<uint32_t>& end,
                        const std::vector<uint32_t>& bucket, std::vector<uint32_t>& twin)
 {
-    twin.resize(m.num_halfedges());
+    detail::resize_huge(twin, m.num_halfedges());
     uint32_t* tw = twin.data();
     uint32_t worst_h = invalid_index, boundary_h = invalid_index;
     uint64_t local[64];
@@ -497,7 +498,7 @@ Diagnostic build_from_quads(uint32_t num_vertices, std::vector<uint32_t>&& quads
     out = QuadMesh{};
     // edge_halfedge first serves as the V + 1 bucket ends; reserving its final size up front
     // keeps the later resize from reallocating.
-    edge_halfedge.reserve(std::max<size_t>(quads.size() / 2, size_t(num_vertices) + 1));
+    detail::reserve_huge(edge_halfedge, std::max<size_t>(quads.size() / 2, size_t(num_vertices) + 1));
     Diagnostic d = check_and_count_quads(num_vertices, quads, edge_halfedge);
     if (!d.ok()) return d;
     const uint32_t nh = uint32_t(quads.size());
@@ -505,7 +506,7 @@ Diagnostic build_from_quads(uint32_t num_vertices, std::vector<uint32_t>&& quads
     // ends, then each edge's first halfedge. Edges are numbered in halfedge order, so the
     // union-find of the split walks memory roughly in face order; the numbering rides on the
     // component check's pass over the twins, when both buffers are free again.
-    edge.resize(nh);
+    detail::resize_huge(edge, nh);
     edge_halfedge.resize(std::max<size_t>(nh / 2, size_t(num_vertices) + 1));
     uint32_t* ids = edge.data();
     uint32_t* first = edge_halfedge.data();
@@ -546,6 +547,8 @@ std::vector<uint32_t> copy_corners(std::span<const uint32_t> indices, QuadMesh& 
     if (!indices.empty() && !before(indices.data(), corners.data()) &&
         before(indices.data(), corners.data() + corners.size()))
         return std::vector<uint32_t>(indices.begin(), indices.end());
+    if (corners.capacity() < indices.size()) corners.clear();
+    detail::reserve_huge(corners, indices.size());
     corners.assign(indices.begin(), indices.end());
     return corners;
 }

@@ -85,10 +85,10 @@ void detail::sorted_by_key(std::span<const uint32_t> keys, ForestScratch& scratc
     uint32_t max_key = 0;
     for (uint32_t k : keys)
         max_key = std::max(max_key, k);
-    out.resize(n);
+    detail::resize_huge(out, n);
     for (uint32_t i = 0; i < n; ++i)
         out[i] = i;
-    scratch.tmp.resize(n);
+    detail::resize_huge(scratch.tmp, n);
     for (uint32_t shift = 0; shift < 32 && (shift == 0 || (max_key >> shift) != 0); shift += 16)
     {
         const uint32_t buckets = std::min(max_key >> shift, 0xffffu) + 2;
@@ -111,13 +111,13 @@ DiagonalForest detail::keyed_forest(const QuadMesh& mesh, std::span<const uint32
     const uint32_t nf = mesh.num_faces(), nd = 2 * nf;
     assert(keys.empty() || keys.size() == nd);
     DiagonalForest out;
-    out.bits.assign(nf, 0);
-    out.in_forest.assign(nf, 0);
+    detail::assign_huge(out.bits, nf, uint8_t(0));
+    detail::assign_huge(out.in_forest, nf, uint8_t(0));
 
     std::vector<uint32_t>& order = scratch.order;
     if (keys.empty())
     {
-        order.resize(nd);
+        detail::resize_huge(order, nd);
         for (uint32_t d = 0; d < nd; ++d)
             order[d] = d;
     }
@@ -174,8 +174,8 @@ bool detail::red_tree_split(const QuadMesh& mesh, std::span<const uint8_t> red_b
         max_key = std::max(max_key, k);
     std::vector<uint32_t>& order = scratch.order;
     std::vector<uint32_t>& ends = scratch.tmp;
-    order.resize(nf);
-    ends.resize(2 * size_t(nf));
+    detail::resize_huge(order, nf);
+    detail::resize_huge(ends, 2 * size_t(nf));
     if (max_key < 0xffffu)
     {
         scratch.count.assign(size_t(max_key) + 2, 0u);
@@ -206,7 +206,7 @@ bool detail::red_tree_split(const QuadMesh& mesh, std::span<const uint8_t> red_b
         }
     }
     detail::UnionFind red(mesh.num_vertices);
-    bits.resize(nf);
+    detail::resize_huge(bits, nf);
     uint8_t* out = bits.data();
     // Every face starts on its black diagonal; faces whose red diagonal joins two red trees
     // take it instead. Each face has exactly one red diagonal, so no face is offered twice.

@@ -6,6 +6,8 @@
 // whole surface and miss the cache at almost every step on a large mesh.
 #pragma once
 
+#include "huge_pages.h"
+
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -16,8 +18,11 @@ namespace hamstrip::detail
 class ParityUnionFind
 {
 public:
-    explicit ParityUnionFind(uint32_t n) : parent_(n), size_(n, 1), bit_(n, 0)
+    explicit ParityUnionFind(uint32_t n)
     {
+        resize_huge(parent_, n);
+        assign_huge(size_, n, 1u);
+        assign_huge(bit_, n, uint8_t(0));
         for (uint32_t i = 0; i < n; ++i)
             parent_[i] = i;
     }

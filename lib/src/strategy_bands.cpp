@@ -17,6 +17,7 @@
 // red tree is built first and the split has zero flips (sec. 6.3); otherwise the forest is one
 // tree and JoinCycles runs over the faces it leaves out, S, in level order.
 #include "strategy_bands.h"
+#include "huge_pages.h"
 
 #include <algorithm>
 
@@ -51,8 +52,8 @@ struct Adjacency
         const uint32_t nv = mesh.num_vertices, ne = mesh.num_edges();
         const uint32_t* corners = mesh.corners.data();
         const uint32_t* eh = mesh.edge_halfedge.data();
-        start.assign(size_t(nv) + 2, 0);
-        nbr.resize(2 * size_t(ne));
+        detail::assign_huge(start, size_t(nv) + 2, 0u);
+        detail::resize_huge(nbr, 2 * size_t(ne));
         uint32_t* count = start.data() + 2;
         for (uint32_t e = 0; e < ne; ++e)
         {
@@ -130,8 +131,9 @@ BandField band_field(const QuadMesh& mesh, uint32_t source)
     const uint32_t nv = mesh.num_vertices;
     const Adjacency adj(mesh);
     BandField field;
-    field.phi.assign(nv, invalid_index);
-    std::vector<uint32_t> queue(nv);
+    assign_huge(field.phi, nv, invalid_index);
+    std::vector<uint32_t> queue;
+    resize_huge(queue, nv);
     // A source outside the mesh, or one no face references, would leave phi undefined.
     uint32_t far = source < nv && adj.start[source] != adj.start[source + 1] ? source : invalid_index;
     if (far == invalid_index)
@@ -201,8 +203,8 @@ DiagonalChoice band_choice(const QuadMesh& mesh, const BandField& field, uint32_
     {
         // Sec. 6.3: only the red diagonals need ordering (all red ones share one phase), and
         // the split needs no flip, so S is not searched at all.
-        scratch.red_bit.resize(nf);
-        scratch.keys.resize(nf);
+        resize_huge(scratch.red_bit, nf);
+        resize_huge(scratch.keys, nf);
         for (uint32_t f = 0; f < nf; ++f)
         {
             const uint32_t* c = corners + 4 * f;
@@ -215,7 +217,7 @@ DiagonalChoice band_choice(const QuadMesh& mesh, const BandField& field, uint32_
         // Not reached on a closed connected mesh; the general path below stays correct.
     }
 
-    scratch.keys.resize(2 * size_t(nf));
+    resize_huge(scratch.keys, 2 * size_t(nf));
     for (uint32_t d = 0; d < 2 * nf; ++d)
     {
         const uint32_t f = d >> 1, b = d & 1u;

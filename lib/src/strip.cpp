@@ -5,6 +5,7 @@
 // The walk follows the Eulerian circuit of the dual graph that the bits define (paper, sec. 4-5):
 // a triangle is entered across one of its two original edges and left across the other.
 #include "hamstrip/hamstrip.h"
+#include "huge_pages.h"
 
 #include <algorithm>
 #include <cassert>
@@ -35,12 +36,12 @@ bool extract_strip(const QuadMesh& mesh, std::span<const uint8_t> bits, Strip& o
 
     out.num_vertices = mesh.num_vertices;
     out.closed = true;
-    out.triangle_ids.resize(nt);
-    out.triangles.resize(size_t(3) * nt);
-    out.generalized.resize(size_t(nt) + 2);
-    out.swaps.resize(nt - 1);
+    detail::resize_huge(out.triangle_ids, nt);
+    detail::resize_huge(out.triangles, size_t(3) * nt);
+    detail::resize_huge(out.generalized, size_t(nt) + 2);
+    detail::resize_huge(out.swaps, size_t(nt) - 1);
     // The GL strip is at most T + 2 + (T - 1) long; trimmed at the end.
-    out.gl.resize(size_t(2) * nt + 1);
+    detail::resize_huge(out.gl, size_t(2) * nt + 1);
     uint32_t* ids = out.triangle_ids.data();
     uint32_t* tris = out.triangles.data();
     uint32_t* gen = out.generalized.data();

@@ -2,6 +2,8 @@
 // Internal to the core: the split (paper, fig. 7) partitions mesh edges into triangle cycles.
 #pragma once
 
+#include "huge_pages.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -11,7 +13,7 @@ namespace hamstrip::detail
 class UnionFind
 {
 public:
-    explicit UnionFind(uint32_t n) : parent_(n, -1) {}
+    explicit UnionFind(uint32_t n) { assign_huge(parent_, n, int32_t(-1)); }
 
     // Root of x's set. Path halving keeps the amortised cost near-constant.
     uint32_t find(uint32_t x)
