@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <io/mesh_reader.h>
+#include <io/strip_file.h>
 
 #include "cli_support.h"
 
@@ -74,6 +75,25 @@ TEST_CASE("cli verify: a corrupted strip is rejected with exit code 5", "[cli]")
     CHECK(r.code == 5);
     CHECK(lines(r.err) == 1);
     CHECK(r.err.find("bad.strip") != std::string::npos);
+}
+
+TEST_CASE("cli verify: a strip that runs twice around half of every quad is rejected", "[cli]")
+{
+    // Closed, 2F triangles, two per quad, consecutive ones sharing original edges: only the
+    // cover is wrong (each quad's two triangles are the same half; tests/test_support.h).
+    TempDir dir;
+    const std::string mesh = (dir / "t.obj").string(), bad = (dir / "half.strip").string();
+    REQUIRE(run_cli("gen torus 4 6 -o '" + mesh + "'", dir).code == 0);
+    const hamstrip::io::ReadResult r = hamstrip::io::read_mesh(mesh);
+    REQUIRE(r.ok);
+    const hamstrip::QuadMesh quads = test::quad_mesh(r.mesh);
+    hamstrip::Strip s;
+    REQUIRE((test::doubled_half_cycle(quads, 0, s) || test::doubled_half_cycle(quads, 1, s)));
+    write_text(bad, hamstrip::io::format_strip({s.num_vertices, s.closed, s.generalized, s.swaps, s.gl}));
+    const Run v = run_cli("verify '" + mesh + "' '" + bad + "'", dir);
+    CHECK(v.code == 5);
+    CHECK(lines(v.err) == 1);
+    CHECK(v.err.find("half.strip") != std::string::npos);
 }
 
 TEST_CASE("cli strip: bad input gets one line naming the file and the element, and no output", "[cli]")

@@ -110,64 +110,6 @@ TEST_CASE("hamiltonian_split: every mesh of ../shared/models/closed_quad", "[spl
     }
 }
 
-namespace
-{
-
-// The triangles of the cycle of `bits` through face 0, walked as extract_strip walks (entering
-// each triangle across one original edge and leaving across the other), in quad winding, with
-// the halfedge each was entered by. The walk stops where it started: a cycle of one split
-// that need not cover the whole mesh.
-std::vector<checker::Tri> one_cycle(const QuadMesh& mesh, const std::vector<uint8_t>& bits, uint32_t& h_start)
-{
-    std::vector<checker::Tri> out;
-    h_start = bits[0] & 1u;
-    uint32_t h = h_start;
-    do
-    {
-        const uint32_t f = h >> 2, bf = bits[f] & 1u, l = (h - bf) & 3u, base = bf + (l & 2u);
-        const uint32_t* c = mesh.corners.data() + 4 * f;
-        out.push_back({c[base & 3u], c[(base + 1) & 3u], c[(base + 2) & 3u]});
-        h = mesh.twin[bf ? h ^ 3u : h ^ 1u];
-    } while (h != h_start && out.size() <= 2 * mesh.num_faces());
-    return out;
-}
-
-// Encodes a closed sequence of triangles, each sharing an edge with the next, in all three
-// forms of a Strip, entering the first across {from(h_start), to(h_start)}.
-Strip encode(const QuadMesh& mesh, const std::vector<checker::Tri>& tris, uint32_t h_start)
-{
-    Strip s;
-    s.num_vertices = mesh.num_vertices;
-    s.closed = true;
-    uint32_t a = mesh.from(h_start), b = mesh.to(h_start);
-    s.generalized = {a, b};
-    s.gl = {a, b};
-    for (size_t t = 0; t < tris.size(); ++t)
-    {
-        const checker::Tri& tri = tris[t];
-        s.triangles.insert(s.triangles.end(), tri.begin(), tri.end());
-        uint32_t c = tri[0];
-        for (uint32_t v : tri)
-            if (v != a && v != b) c = v;
-        s.generalized.push_back(c);
-        if (t + 1 == tris.size())
-        {
-            s.gl.push_back(c);
-            break;
-        }
-        // Keep a (a swap) when the next triangle holds a, else keep b.
-        const checker::Tri& next = tris[t + 1];
-        const bool keep_a = std::find(next.begin(), next.end(), a) != next.end();
-        s.swaps.push_back(uint8_t(keep_a));
-        if (keep_a) s.gl.push_back(a);
-        s.gl.push_back(c);
-        if (!keep_a) a = b;
-        b = c;
-    }
-    return s;
-}
-
-} // namespace
 
 TEST_CASE("verify_strip: a strip that runs twice around half of every quad is rejected", "[split]")
 {
@@ -181,26 +123,21 @@ TEST_CASE("verify_strip: a strip that runs twice around half of every quad is re
     bool found = false;
     for (uint8_t b : {0, 1})
     {
-        const std::vector<uint8_t> bits(nf, b);
-        if (count_cycles(mesh, bits) != 2) continue;
-        uint32_t h_start = 0;
-        const std::vector<checker::Tri> half = one_cycle(mesh, bits, h_start);
-        if (half.size() != nf) continue;
+        Strip s;
+        if (!test::doubled_half_cycle(mesh, b, s)) continue;
         found = true;
-        std::vector<checker::Tri> twice = half;
-        twice.insert(twice.end(), half.begin(), half.end());
-        const Strip s = encode(mesh, twice, h_start);
         REQUIRE(s.generalized.size() == 2 * nf + 2);
         REQUIRE(s.swaps.size() == 2 * nf - 1);
-        // The walk is a valid strip in every other respect: one half of each quad, a cycle.
+        // Its first half holds one triangle of each quad: three of the quad's corners.
         std::vector<uint32_t> per_face(nf, 0);
-        for (const checker::Tri& t : half)
+        for (uint32_t t = 0; t < nf; ++t)
             for (uint32_t f = 0; f < nf; ++f)
             {
                 const uint32_t* c = mesh.corners.data() + 4 * f;
                 uint32_t in = 0;
                 for (uint32_t k = 0; k < 4; ++k)
-                    in += c[k] == t[0] || c[k] == t[1] || c[k] == t[2];
+                    for (uint32_t i = 0; i < 3; ++i)
+                        in += c[k] == s.triangles[3 * t + i];
                 per_face[f] += in == 3;
             }
         CHECK(std::all_of(per_face.begin(), per_face.end(), [](uint32_t n) { return n == 1; }));
@@ -211,12 +148,13 @@ TEST_CASE("verify_strip: a strip that runs twice around half of every quad is re
         const std::string problem = checker::check_strip(mesh.corners, s);
         INFO(problem);
         CHECK_FALSE(problem.empty());
-        // The same encoder on the split's own single cycle gives a strip both accept.
-        std::vector<uint8_t> joined = bits;
+        // The same encoder on the joined split's single cycle gives a strip both accept.
+        std::vector<uint8_t> joined(nf, b);
         hamiltonian_split(mesh, joined);
-        const std::vector<checker::Tri> whole = one_cycle(mesh, joined, h_start);
+        uint32_t h_start = 0;
+        const std::vector<checker::Tri> whole = test::one_cycle(mesh, joined, h_start);
         REQUIRE(whole.size() == 2 * nf);
-        const Strip good = encode(mesh, whole, h_start);
+        const Strip good = test::encode_strip(mesh, whole, h_start);
         CHECK(verify_strip(mesh, good.generalized, good.swaps, good.gl, good.closed).empty());
         CHECK(checker::check_strip(mesh.corners, good).empty());
     }

@@ -72,4 +72,75 @@ inline hamstrip::SplitStats split_and_check(const hamstrip::QuadMesh& mesh, std:
     return st;
 }
 
+// The triangles of the cycle of `bits` through face 0, walked as extract_strip walks (entering
+// each triangle across one original edge and leaving across the other), in quad winding, with
+// the halfedge each was entered by. The walk stops where it started: a cycle of one split
+// that need not cover the whole mesh.
+inline std::vector<checker::Tri> one_cycle(const hamstrip::QuadMesh& mesh, const std::vector<uint8_t>& bits, uint32_t& h_start)
+{
+    std::vector<checker::Tri> out;
+    h_start = bits[0] & 1u;
+    uint32_t h = h_start;
+    do
+    {
+        const uint32_t f = h >> 2, bf = bits[f] & 1u, l = (h - bf) & 3u, base = bf + (l & 2u);
+        const uint32_t* c = mesh.corners.data() + 4 * f;
+        out.push_back({c[base & 3u], c[(base + 1) & 3u], c[(base + 2) & 3u]});
+        h = mesh.twin[bf ? h ^ 3u : h ^ 1u];
+    } while (h != h_start && out.size() <= 2 * mesh.num_faces());
+    return out;
+}
+
+// Encodes a closed sequence of triangles, each sharing an edge with the next, in all three
+// forms of a Strip, entering the first across {from(h_start), to(h_start)}.
+inline hamstrip::Strip encode_strip(const hamstrip::QuadMesh& mesh, const std::vector<checker::Tri>& tris, uint32_t h_start)
+{
+    hamstrip::Strip s;
+    s.num_vertices = mesh.num_vertices;
+    s.closed = true;
+    uint32_t a = mesh.from(h_start), b = mesh.to(h_start);
+    s.generalized = {a, b};
+    s.gl = {a, b};
+    for (size_t t = 0; t < tris.size(); ++t)
+    {
+        const checker::Tri& tri = tris[t];
+        s.triangles.insert(s.triangles.end(), tri.begin(), tri.end());
+        uint32_t c = tri[0];
+        for (uint32_t v : tri)
+            if (v != a && v != b) c = v;
+        s.generalized.push_back(c);
+        if (t + 1 == tris.size())
+        {
+            s.gl.push_back(c);
+            break;
+        }
+        // Keep a (a swap) when the next triangle holds a, else keep b.
+        const checker::Tri& next = tris[t + 1];
+        const bool keep_a = std::find(next.begin(), next.end(), a) != next.end();
+        s.swaps.push_back(uint8_t(keep_a));
+        if (keep_a) s.gl.push_back(a);
+        s.gl.push_back(c);
+        if (!keep_a) a = b;
+        b = c;
+    }
+    return s;
+}
+
+
+// The strip that runs twice around the cycle through face 0 of the split with every diagonal
+// bit b, when that split has two cycles of F triangles each (on the 4 x 6 torus each holds one
+// half of every quad): closed, 2F triangles, consecutive ones sharing original edges, two per
+// quad, and still no cover. Returns false when the split is not like that.
+inline bool doubled_half_cycle(const hamstrip::QuadMesh& mesh, uint8_t b, hamstrip::Strip& out)
+{
+    const std::vector<uint8_t> bits(mesh.num_faces(), b);
+    if (hamstrip::count_cycles(mesh, bits) != 2) return false;
+    uint32_t h_start = 0;
+    std::vector<checker::Tri> tris = one_cycle(mesh, bits, h_start);
+    if (tris.size() != mesh.num_faces()) return false;
+    tris.insert(tris.end(), tris.begin(), tris.end());
+    out = encode_strip(mesh, tris, h_start);
+    return true;
+}
+
 } // namespace test
