@@ -187,3 +187,32 @@ TEST_CASE("cli policies: --components each and --subdivide-first turn refusals i
         CHECK(run_cli("verify '" + in + "' '" + strip + "'", dir).code == 3);
     }
 }
+
+TEST_CASE("cli scale: a small run writes rows that add up, a median process and its spread", "[cli]")
+{
+    // No timing is asserted (speed belongs to the benchmark's own documents); only that the
+    // report is consistent with itself: each row's ns per triangle is its stage times over 2F,
+    // lies within its processes' spread, and the linearity table is written.
+    TempDir dir;
+    const std::string out = (dir / "scale.md").string();
+    const Run r = run_cli("scale --max-faces 10000 --reps 3 --out '" + out + "'", dir);
+    REQUIRE(r.code == 0);
+    const nlohmann::json rows = nlohmann::json::parse(slurp(dir / "scale.json"));
+    REQUIRE(rows.size() == 2); // the 100 x 100 torus, random and default
+    for (const auto& row : rows)
+    {
+        INFO(row.dump());
+        const double faces = row["faces"].get<double>();
+        CHECK(faces == 10000);
+        const double sum = row["connectivity_ms"].get<double>() + row["split_ms"].get<double>() +
+                           row["strip_ms"].get<double>();
+        CHECK(row["ns_per_triangle"].get<double>() == Approx(sum * 1e6 / (2 * faces)));
+        CHECK(row["processes"].get<unsigned>() == 7);
+        CHECK(row["ns_per_triangle_fastest_process"].get<double>() <= row["ns_per_triangle"].get<double>());
+        CHECK(row["ns_per_triangle"].get<double>() <= row["ns_per_triangle_slowest_process"].get<double>());
+        CHECK(row["core_peak_bytes_per_face"].get<double>() > 0);
+    }
+    const std::string md = slurp(out);
+    CHECK(md.find("## Linearity") != std::string::npos);
+    CHECK(md.find("| default |") != std::string::npos);
+}
