@@ -8,6 +8,8 @@ add_executable(hamstrip_tests main.cpp ${HAMSTRIP_TEST_SOURCES})
 # and the sanitizer build leaves it uninstrumented (it was that build's slowest file: 212 s).
 if(HAMSTRIP_SANITIZE)
   set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-O1;-g0;-fno-sanitize=all")
+  # The longest subdivision tests refine one level less under the sanitizers (subdivision_test.cpp).
+  target_compile_definitions(hamstrip_tests PRIVATE HAMSTRIP_TESTS_SANITIZED=1)
 else()
   set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-O1")
 endif()

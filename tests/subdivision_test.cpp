@@ -214,12 +214,22 @@ std::vector<Case> generated_cases()
     return cases;
 }
 
+// Levels for the two longest tests: 4 in the Release suite, 3 under the sanitizers, where they
+// took 80 s and 216 + 106 s of the CI's 25 minutes. Level 3 already runs every code path the
+// per-level loop has (inherited and fresh diagonals, the restricted join, the pass span), and
+// the bundled cages keep level 4 in both builds.
+#if defined(HAMSTRIP_TESTS_SANITIZED)
+constexpr uint32_t long_test_levels = 3;
+#else
+constexpr uint32_t long_test_levels = 4;
+#endif
+
 } // namespace
 
 TEST_CASE("subdivision: every strategy gives one valid strip per level on generated meshes", "[subdivision]")
 {
     for (const Case& c : generated_cases())
-        check_pipeline(c, 4);
+        check_pipeline(c, long_test_levels);
 }
 
 TEST_CASE("subdivision: bundled cages, including triangle and pentagon cages from level 1", "[subdivision]")
@@ -234,8 +244,8 @@ namespace
 
 // The closed shapes of OpenSubdiv's regression suite whose position in the sorted listing has
 // the given parity, through the whole pipeline. Two halves, so that ctest runs them on two cores
-// (the suite is the longest test, about 5 minutes under the sanitizers). Returns how many shapes
-// refine_uniform accepted.
+// (the suite is the longest test: about 5 minutes under the sanitizers at level 4). Returns how
+// many shapes refine_uniform accepted.
 uint32_t check_osd_regression_half(uint32_t parity)
 {
     uint32_t tried = 0, index = 0;
@@ -250,7 +260,7 @@ uint32_t check_osd_regression_half(uint32_t parity)
         subdiv::Hierarchy h;
         if (!subdiv::refine_uniform(r.mesh, probe, h).empty()) continue;
         ++tried;
-        check_pipeline({path.filename().string(), std::move(r.mesh)}, 4);
+        check_pipeline({path.filename().string(), std::move(r.mesh)}, long_test_levels);
     }
     return tried;
 }
