@@ -160,3 +160,20 @@ TEST_CASE("verify_strip: a strip that runs twice around half of every quad is re
     }
     CHECK(found);
 }
+
+TEST_CASE("hamiltonian_split: the two-quad pillow, whose quads share all four vertices", "[split]")
+{
+    // The smallest closed quad mesh: a sphere of two faces on the same four vertices, opposite
+    // windings. Every triangle's vertex set belongs to both quads, the case where the verifiers'
+    // lookup by vertices is ambiguous; every start must still give one strip both accept.
+    const std::vector<uint32_t> quads = {0, 1, 2, 3, 3, 2, 1, 0};
+    QuadMesh mesh;
+    REQUIRE(build_quad_mesh(4, std::span<const uint32_t>(quads), mesh).ok());
+    CHECK(mesh.num_edges() == 4);
+    for (uint8_t b0 : {0, 1})
+        for (uint8_t b1 : {0, 1})
+        {
+            INFO("bits " << int(b0) << int(b1));
+            test::split_and_check(mesh, {b0, b1});
+        }
+}
