@@ -547,7 +547,7 @@ std::vector<uint32_t> copy_corners(std::span<const uint32_t> indices, QuadMesh& 
     if (!indices.empty() && !before(indices.data(), corners.data()) &&
         before(indices.data(), corners.data() + corners.size()))
         return std::vector<uint32_t>(indices.begin(), indices.end());
-    if (corners.capacity() < indices.size()) corners.clear();
+    corners.clear();
     detail::reserve_huge(corners, indices.size());
     corners.assign(indices.begin(), indices.end());
     return corners;

@@ -40,11 +40,12 @@ void resize_huge(std::vector<T>& v, size_t n)
     v.resize(n);
 }
 
-// v.assign(n, value) through reserve_huge, without first copying v's old contents over.
+// v.assign(n, value) through reserve_huge. Clearing first (which keeps the capacity) means a
+// reallocation copies nothing over that assign would overwrite anyway.
 template <class T>
 void assign_huge(std::vector<T>& v, size_t n, const T& value)
 {
-    if (v.capacity() < n) v.clear();
+    v.clear();
     reserve_huge(v, n);
     v.assign(n, value);
 }

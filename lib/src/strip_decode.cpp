@@ -1,6 +1,7 @@
 // Strip decoding and verification: re-derives the triangles from a generalized strip or a GL
 // strip and checks them against the quad mesh, independently of how the strip was made.
 #include "hamstrip/hamstrip.h"
+#include "vertex_star.h"
 
 #include <algorithm>
 #include <array>
@@ -74,30 +75,6 @@ bool is_face_side(const QuadMesh& mesh, uint32_t f, uint32_t u, uint32_t v)
     return false;
 }
 
-// Faces around each vertex: face[start[v] .. start[v + 1]) in increasing face order, a face
-// listed once per corner.
-struct VertexFaces
-{
-    std::vector<uint32_t> start, face;
-
-    explicit VertexFaces(const QuadMesh& mesh)
-    {
-        const uint32_t nv = mesh.num_vertices, nh = mesh.num_halfedges();
-        const uint32_t* corners = mesh.corners.data();
-        start.assign(size_t(nv) + 2, 0);
-        face.resize(nh);
-        for (uint32_t h = 0; h < nh; ++h)
-            ++start[size_t(corners[h]) + 2];
-        for (uint32_t v = 0; v < nv; ++v)
-            start[v + 2] += start[v + 1];
-        uint32_t* fill = start.data() + 1; // fill[v] runs from start[v] to start[v + 1]
-        for (uint32_t h = 0; h < nh; ++h)
-            face[fill[corners[h]]++] = h >> 2;
-        start.pop_back();
-    }
-    uint32_t degree(uint32_t v) const { return start[v + 1] - start[v]; }
-};
-
 } // namespace
 
 std::string verify_strip(const QuadMesh& mesh, std::span<const uint32_t> generalized,
@@ -118,12 +95,12 @@ std::string verify_strip(const QuadMesh& mesh, std::span<const uint32_t> general
     std::vector<uint32_t> tris;
     decode_generalized(generalized, swaps, tris);
 
-    // The faces around each vertex, in face order (a counting sort of the corners). Three
-    // distinct corners of a quad are always half of one of its two splits, so a triangle is
-    // looked up among the faces of its least-shared vertex: linear time, where sorting all 4F
-    // candidate triangles took O(F log F) and a cache miss per binary-search step (about 0.7 s
-    // for 270k quads).
-    const VertexFaces around(mesh);
+    // The corners around each vertex, in halfedge (so face) order. Three distinct corners of a
+    // quad are always half of one of its two splits, so a triangle is looked up among the
+    // faces of its least-shared vertex: linear time, where sorting all 4F candidate triangles
+    // took O(F log F) and a cache miss per binary-search step (about 0.7 s for 270k quads).
+    const detail::VertexStar around(mesh);
+    auto degree = [&](uint32_t v) { return around.start[v + 1] - around.start[v]; };
     // Per face: the diagonal used (2 = none yet) and which of its two halves were seen (bit 0:
     // the half without corner b + 3, bit 1: the half without corner b + 1). Counting halves
     // instead would accept a strip that runs twice around a cycle holding one half of every
@@ -136,15 +113,15 @@ std::string verify_strip(const QuadMesh& mesh, std::span<const uint32_t> general
         if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2])
             return "triangle " + to_string(t) + " is degenerate";
         uint32_t p = v[0];
-        if (around.degree(v[1]) < around.degree(p)) p = v[1];
-        if (around.degree(v[2]) < around.degree(p)) p = v[2];
+        if (degree(v[1]) < degree(p)) p = v[1];
+        if (degree(v[2]) < degree(p)) p = v[2];
         // Faces holding all three vertices, lowest face first; each has exactly one candidate
         // half with these vertices, the one without its fourth corner k, on diagonal bit
         // b = 1 - (k & 1) (face_triangles: bit b leaves out corner b + 3, then b + 1).
         bool placed = false;
         for (uint32_t i = around.start[p]; i < around.start[p + 1] && !placed; ++i)
         {
-            const uint32_t f = around.face[i];
+            const uint32_t f = around.corner[i] >> 2;
             const uint32_t* c = mesh.corners.data() + 4 * f;
             uint32_t matched = 0, missing = 0;
             for (uint32_t k = 0; k < 4; ++k)

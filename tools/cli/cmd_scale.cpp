@@ -213,8 +213,8 @@ bool run_child(const std::string& spec, const std::string& strategy, const Scale
 // add up), with the median cold time and the largest peak memory of them all.
 Row median_process(std::vector<Row> runs)
 {
-    auto total = [](const Row& r) { return r.connectivity_ms + r.split_ms + r.strip_ms; };
-    std::sort(runs.begin(), runs.end(), [&](const Row& a, const Row& b) { return total(a) < total(b); });
+    std::sort(runs.begin(), runs.end(),
+              [](const Row& a, const Row& b) { return warm_ns_per_triangle(a) < warm_ns_per_triangle(b); });
     Row out = runs[runs.size() / 2];
     std::vector<double> cold;
     for (const Row& r : runs)
