@@ -2,6 +2,7 @@
 // (orientation, Euler characteristic, genus, 2-colourability) on meshes whose answers are known.
 #include "test_support.h"
 
+#include <map>
 #include <numeric>
 #include <sys/mman.h>
 
@@ -364,4 +365,150 @@ TEST_CASE("two_coloring and consistent_orientation equal a breadth-first search 
     CHECK(colourable < checked);
     CHECK(orientable > 0);
     CHECK(orientable < checked);
+}
+
+namespace
+{
+
+// A closed quad "bipyramid": apex T and bottom apex B over a ring r_0 .. r_{2k-1}, with faces
+// (T, r_2i, r_2i+1, r_2i+2) and (B, r_2i+2, r_2i+1, r_2i). Apex T has valence k. With T as
+// vertex 0 it is the lower endpoint of all k of its edges, more than build_quad_mesh's
+// one-pass matcher keeps per vertex (lib/src/quad_edge_match.h), so its overflow path runs.
+PolyMesh bipyramid(uint32_t k, bool apex_first)
+{
+    const uint32_t ring = 2 * k;
+    const uint32_t top = apex_first ? 0 : ring, bottom = apex_first ? 1 : ring + 1, r0 = apex_first ? 2 : 0;
+    auto r = [&](uint32_t i) { return r0 + i % ring; };
+    PolyMesh m;
+    m.positions.assign(3 * size_t(ring + 2), 0.0);
+    for (uint32_t i = 0; i < k; ++i)
+    {
+        const uint32_t a = r(2 * i), b = r(2 * i + 1), c = r(2 * i + 2);
+        m.indices.insert(m.indices.end(), {top, a, b, c, bottom, c, b, a});
+        m.face_sizes.insert(m.face_sizes.end(), {4, 4});
+    }
+    return m;
+}
+
+// The twins and edge numbering build_quad_mesh must produce, from a map of vertex pairs.
+struct ExpectedEdges
+{
+    bool manifold = true; // every edge has exactly two halfedges
+    std::vector<uint32_t> twin, edge, edge_halfedge;
+};
+
+ExpectedEdges expected_edges(const PolyMesh& p)
+{
+    const uint32_t nh = uint32_t(p.indices.size());
+    std::map<std::pair<uint32_t, uint32_t>, std::vector<uint32_t>> by_pair;
+    for (uint32_t h = 0; h < nh; ++h)
+    {
+        const uint32_t a = p.indices[h], b = p.indices[(h & ~3u) | ((h + 1) & 3u)];
+        by_pair[{std::min(a, b), std::max(a, b)}].push_back(h);
+    }
+    ExpectedEdges e;
+    e.twin.assign(nh, invalid_index);
+    e.edge.assign(nh, invalid_index);
+    for (const auto& [pair, hs] : by_pair)
+    {
+        if (hs.size() != 2)
+        {
+            e.manifold = false;
+            continue;
+        }
+        e.twin[hs[0]] = hs[1];
+        e.twin[hs[1]] = hs[0];
+    }
+    for (uint32_t h = 0; h < nh; ++h)
+        if (e.twin[h] != invalid_index && e.twin[h] > h)
+        {
+            e.edge[h] = e.edge[e.twin[h]] = uint32_t(e.edge_halfedge.size());
+            e.edge_halfedge.push_back(h);
+        }
+    return e;
+}
+
+PolyMesh with_faces(const PolyMesh& p, std::vector<uint32_t> indices)
+{
+    PolyMesh out;
+    out.positions = p.positions;
+    out.indices = std::move(indices);
+    out.face_sizes.assign(out.indices.size() / 4, 4);
+    return out;
+}
+
+// Broken copies of a good mesh, one per later check: a missing face (boundary), a duplicated
+// face (non-manifold edges), two disjoint copies (disconnected), and two copies glued at one
+// vertex (a bow-tie, which is reported before the components).
+std::vector<PolyMesh> broken_variants(const PolyMesh& p)
+{
+    std::vector<PolyMesh> out;
+    out.push_back(with_faces(p, std::vector<uint32_t>(p.indices.begin() + 4, p.indices.end())));
+    std::vector<uint32_t> dup = p.indices;
+    dup.insert(dup.end(), p.indices.begin(), p.indices.begin() + 4);
+    out.push_back(with_faces(p, dup));
+    for (bool glue : {false, true})
+    {
+        const uint32_t nv = p.num_vertices();
+        std::vector<uint32_t> two = p.indices;
+        for (uint32_t v : p.indices)
+            two.push_back(glue && v == p.indices[0] ? v : v + nv);
+        PolyMesh q = with_faces(p, two);
+        q.positions.resize(2 * p.positions.size(), 0.0);
+        out.push_back(q);
+    }
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("build_quad_mesh: twins and edge ids equal an edge map; diagnostics equal the general checks",
+          "[connectivity]")
+{
+    // build_quad_mesh matches the edges of all-quad input in one pass and leaves anything it
+    // cannot vouch for to the general checks that validate_polygon_mesh runs. On good meshes the
+    // twins and the edge numbering must equal an independent map of vertex pairs; on broken
+    // ones the diagnostic must equal validate_polygon_mesh's field for field. The meshes cover
+    // ordered and shuffled numberings and poles of valence 3 to 40, on either end of the
+    // vertex numbering (the matcher's overflow path).
+    std::vector<std::pair<std::string, PolyMesh>> meshes = {
+        {"torus 7x5", make_torus(7, 5)}, {"klein 6x7", make_klein(6, 7)}, {"cube 2", make_cube(2)},
+        {"genus 3", make_genus(3)},      {"torus 3x3", make_torus(3, 3)}};
+    for (uint32_t k : {3u, 4u, 5u, 9u, 40u})
+        for (bool first : {true, false})
+            meshes.emplace_back("bipyramid " + std::to_string(k) + (first ? " apex first" : " apex last"),
+                                bipyramid(k, first));
+    std::mt19937_64 rng(20261217);
+    const size_t originals = meshes.size();
+    for (size_t i = 0; i < originals; ++i)
+        for (int t = 0; t < 3; ++t)
+            meshes.emplace_back(meshes[i].first + " shuffled " + std::to_string(t), shuffled(meshes[i].second, rng));
+    size_t broken = 0;
+    for (const auto& [name, p] : meshes)
+    {
+        INFO(name);
+        const ExpectedEdges e = expected_edges(p);
+        REQUIRE(e.manifold);
+        QuadMesh m;
+        REQUIRE(build_quad_mesh(p.num_vertices(), p.face_sizes, p.indices, m).ok());
+        CHECK(m.twin == e.twin);
+        CHECK(m.edge == e.edge);
+        CHECK(m.edge_halfedge == e.edge_halfedge);
+        for (const PolyMesh& b : broken_variants(p))
+        {
+            const Diagnostic general = validate_polygon_mesh(b.num_vertices(), b.face_sizes, b.indices);
+            const Diagnostic d = build(b.num_vertices(), b.face_sizes, b.indices);
+            REQUIRE_FALSE(general.ok());
+            CHECK(d.status == general.status);
+            CHECK(d.message() == general.message());
+            CHECK(d.face == general.face);
+            CHECK(d.vertex == general.vertex);
+            CHECK(d.edge_v0 == general.edge_v0);
+            CHECK(d.edge_v1 == general.edge_v1);
+            CHECK(d.value == general.value);
+            CHECK(d.faces == general.faces);
+            ++broken;
+        }
+    }
+    CHECK(broken == 4 * meshes.size());
 }

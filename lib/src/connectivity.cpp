@@ -6,6 +6,7 @@
 // run in the same direction, as on a Klein bottle.
 #include "hamstrip/hamstrip.h"
 #include "huge_pages.h"
+#include "quad_edge_match.h"
 #include "union_find.h"
 
 #include <algorithm>
@@ -386,15 +387,18 @@ uint32_t walk_fan(const Layout& m, const uint32_t* twin, uint32_t c0, Visit&& vi
 // Bow-tie check: the corners around each vertex, linked across edges, must form one fan.
 // Corner c is the corner at from(c); its two halfedges there are c and prev(c). Walking one
 // fan per vertex covers every corner exactly when no vertex has a second fan, so the clean
-// case needs one bit per vertex and no mark per corner.
-template <class Layout>
-Diagnostic check_vertex_fans(uint32_t num_vertices, const Layout& m, const std::vector<uint32_t>& twin)
+// case needs one bit per vertex and no mark per corner. visit(h, twin[h]) sees every halfedge
+// in order, as in check_connected.
+template <class Layout, class Visit>
+Diagnostic check_vertex_fans(uint32_t num_vertices, const Layout& m, const std::vector<uint32_t>& twin,
+                             Visit&& visit)
 {
     const uint32_t nh = m.num_halfedges();
     std::vector<uint64_t> walked((size_t(num_vertices) + 63) / 64, 0);
     uint64_t covered = 0;
     for (uint32_t c0 = 0; c0 < nh; ++c0)
     {
+        visit(c0, twin[c0]);
         const uint32_t v = m.from(c0);
         uint64_t& word = walked[v >> 6];
         const uint64_t bit = uint64_t(1) << (v & 63);
@@ -421,6 +425,18 @@ Diagnostic check_vertex_fans(uint32_t num_vertices, const Layout& m, const std::
     return d;
 }
 
+// The disconnected diagnostic once `parts` has joined the faces across every edge.
+Diagnostic disconnected_check(detail::UnionFind& parts, uint32_t nf)
+{
+    if (parts.sets() < 2) return {};
+    Diagnostic d = make(Status::disconnected);
+    d.value = parts.sets();
+    const uint32_t root0 = parts.find(0);
+    for (uint32_t f = 1; f < nf && d.face == invalid_index; ++f)
+        if (parts.find(f) != root0) d.face = f;
+    return d;
+}
+
 // Connected components of the dual graph: a union-find over faces, joined across every edge
 // in face order. Unlike a breadth-first search, this reads the twin table in memory order.
 // Only earlier faces have been joined when face f comes up, so f is still a root of its own
@@ -443,13 +459,7 @@ Diagnostic check_connected(const Layout& m, const std::vector<uint32_t>& twin, V
             if (const uint32_t r = parts.find(g); r != root) root = parts.link(root, r);
         }
     }
-    if (parts.sets() < 2) return {};
-    Diagnostic d = make(Status::disconnected);
-    d.value = parts.sets();
-    const uint32_t root0 = parts.find(0);
-    for (uint32_t f = 1; f < nf && d.face == invalid_index; ++f)
-        if (parts.find(f) != root0) d.face = f;
-    return d;
+    return disconnected_check(parts, nf);
 }
 
 // The checks after the per-face ones, in their documented order, once count_by_lower_vertex
@@ -461,7 +471,7 @@ Diagnostic check_topology(uint32_t num_vertices, const Layout& m, std::vector<ui
     group_by_lower_vertex(num_vertices, m, end, bucket);
     Diagnostic d = match_edges(num_vertices, m, end, bucket, twin);
     if (!d.ok()) return d;
-    d = check_vertex_fans(num_vertices, m, twin);
+    d = check_vertex_fans(num_vertices, m, twin, [](uint32_t, uint32_t) {});
     if (!d.ok()) return d;
     return check_connected(m, twin, visit);
 }
@@ -488,6 +498,41 @@ Diagnostic validate_polygon_mesh(uint32_t num_vertices, std::span<const uint32_t
 namespace
 {
 
+// The fast path of build_from_quads: one pass matches the edges and joins the faces
+// (quad_edge_match.h), then come the vertex fans and the edge numbering. Returns false,
+// leaving the buffers as scratch, when the one pass cannot vouch for the mesh; the general
+// checks then find the problem. `edge` and `edge_halfedge` serve as the pass's slots and
+// vertex states before they get their final contents.
+bool build_clean_quads(uint32_t num_vertices, const std::vector<uint32_t>& quads, std::vector<uint32_t>& twin,
+                       std::vector<uint32_t>& edge, std::vector<uint32_t>& edge_halfedge, Diagnostic& d)
+{
+    const uint32_t nh = uint32_t(quads.size()), nf = nh / 4;
+    detail::resize_huge(twin, nh);
+    detail::resize_huge(edge, std::max<size_t>(nh, size_t(detail::quad_match_slots) * num_vertices));
+    detail::resize_huge(edge_halfedge, std::max<size_t>(nh / 2, (size_t(num_vertices) + 3) / 4));
+    detail::UnionFind parts(nf);
+    const detail::QuadMatchResult r =
+        detail::match_quad_edges(num_vertices, quads, twin.data(), edge.data(),
+                                 reinterpret_cast<uint8_t*>(edge_halfedge.data()), parts);
+    if (!r.clean) return false;
+    // The edges are numbered in the order of their lower halfedge, on the fan check's pass
+    // over the twins. The split's union-find then walks memory roughly in face order.
+    edge.resize(nh);
+    edge_halfedge.resize(nh / 2);
+    uint32_t* ids = edge.data();
+    uint32_t* first = edge_halfedge.data();
+    uint32_t ne = 0;
+    const QuadLayout m{quads.data(), nf};
+    d = check_vertex_fans(num_vertices, m, twin, [ids, first, &ne](uint32_t h, uint32_t t) {
+        if (t <= h) return;
+        ids[h] = ids[t] = ne;
+        first[ne++] = h;
+    });
+    if (!d.ok()) return true;
+    d = r.faces_joined ? disconnected_check(parts, nf) : check_connected(m, twin, [](uint32_t, uint32_t) {});
+    return true;
+}
+
 // Validates an all-quad index array and, if it is good, moves it into `out` with its
 // halfedge tables. The scratch space of the checks is `out`'s own edge tables, so a caller
 // that rebuilds into the same QuadMesh allocates (and page-faults) nothing new.
@@ -496,30 +541,37 @@ Diagnostic build_from_quads(uint32_t num_vertices, std::vector<uint32_t>&& quads
     std::vector<uint32_t> twin = std::move(out.twin), edge = std::move(out.edge),
                           edge_halfedge = std::move(out.edge_halfedge);
     out = QuadMesh{};
-    // edge_halfedge first serves as the V + 1 bucket ends; reserving its final size up front
-    // keeps the later resize from reallocating.
-    detail::reserve_huge(edge_halfedge, std::max<size_t>(quads.size() / 2, size_t(num_vertices) + 1));
-    Diagnostic d = check_and_count_quads(num_vertices, quads, edge_halfedge);
-    if (!d.ok()) return d;
     const uint32_t nh = uint32_t(quads.size());
-    // `edge` holds the bucket of the checks, then the edge ids; `edge_halfedge` the bucket
-    // ends, then each edge's first halfedge. Edges are numbered in halfedge order, so the
-    // union-find of the split walks memory roughly in face order; the numbering rides on the
-    // component check's pass over the twins, when both buffers are free again.
-    detail::resize_huge(edge, nh);
-    edge_halfedge.resize(std::max<size_t>(nh / 2, size_t(num_vertices) + 1));
-    uint32_t* ids = edge.data();
-    uint32_t* first = edge_halfedge.data();
-    uint32_t ne = 0;
-    d = check_topology(num_vertices, QuadLayout{quads.data(), nh / 4}, twin, edge_halfedge, edge,
-                       [ids, first, &ne](uint32_t h, uint32_t t) {
-                           if (t <= h) return;
-                           ids[h] = ids[t] = ne;
-                           first[ne++] = h;
-                       });
+    Diagnostic d;
+    const bool fits = !quads.empty() && quads.size() < size_t(invalid_index);
+    if (!fits || !build_clean_quads(num_vertices, quads, twin, edge, edge_halfedge, d))
+    {
+        // The general checks, which name the first problem. Only a mesh the fast path refused
+        // gets here; were the two ever to disagree on a clean mesh, this still builds it
+        // correctly (and the tests compare both on good and broken meshes). edge_halfedge first serves as the V + 1 bucket ends; reserving its final size up
+        // front keeps the later resize from reallocating.
+        detail::reserve_huge(edge_halfedge, std::max<size_t>(quads.size() / 2, size_t(num_vertices) + 1));
+        d = check_and_count_quads(num_vertices, quads, edge_halfedge);
+        if (!d.ok()) return d;
+        // `edge` holds the bucket of the checks, then the edge ids; `edge_halfedge` the bucket
+        // ends, then each edge's first halfedge. The numbering rides on the component check's
+        // pass over the twins, when both buffers are free again.
+        detail::resize_huge(edge, nh);
+        edge_halfedge.resize(std::max<size_t>(nh / 2, size_t(num_vertices) + 1));
+        uint32_t* ids = edge.data();
+        uint32_t* first = edge_halfedge.data();
+        uint32_t ne = 0;
+        d = check_topology(num_vertices, QuadLayout{quads.data(), nh / 4}, twin, edge_halfedge, edge,
+                           [ids, first, &ne](uint32_t h, uint32_t t) {
+                               if (t <= h) return;
+                               ids[h] = ids[t] = ne;
+                               first[ne++] = h;
+                           });
+        if (!d.ok()) return d;
+        assert(ne == nh / 2);
+        edge_halfedge.resize(nh / 2);
+    }
     if (!d.ok()) return d;
-    assert(ne == nh / 2);
-    edge_halfedge.resize(nh / 2);
     out.num_vertices = num_vertices;
     out.corners = std::move(quads);
     out.twin = std::move(twin);
