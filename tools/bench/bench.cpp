@@ -221,6 +221,8 @@ struct Throughput
     {
         return {&conn_fresh, &conn_reused, &split_random, &split_default, &strip_fresh, &strip_reused};
     }
+    // The notes' reference peers, timed in the same repetitions on the same torus.
+    std::vector<ReferenceClock> peers = reference_clocks();
 };
 
 Throughput measure_throughput(unsigned reps)
@@ -232,6 +234,7 @@ Throughput measure_throughput(unsigned reps)
     Strip reused_strip;
     auto build = [&](QuadMesh& m) { build_quad_mesh(poly.num_vertices(), poly.face_sizes, poly.indices, m); };
     build(reused_mesh);
+    const std::vector<uint32_t> triangles = v0v2_triangles(reused_mesh);
     for (unsigned i = 0; i < reps; ++i)
     {
         QuadMesh mesh;
@@ -249,6 +252,7 @@ Throughput measure_throughput(unsigned reps)
         Strip s;
         timed(t.strip_fresh.wall, t.strip_fresh.cpu, [&] { extract_strip(mesh, bits, s); });
         timed(t.strip_reused.wall, t.strip_reused.cpu, [&] { extract_strip(reused_mesh, bits, reused_strip); });
+        time_reference_peers(triangles, mesh.num_vertices, t.peers);
     }
     return t;
 }
@@ -464,6 +468,25 @@ BenchOutput run_bench(const BenchConfig& config)
                            rate(p[0].cpu) + " M triangles/s CPU (wall " + rate(p[0].wall) + "); reused objects: " +
                                rate(p[1].cpu) + "; default strategy: " + rate(p[2].cpu),
                            tp.triangles / p[0].cpu / 1e3 >= 30});
+        // The same target carried over by each reference peer: our speed here times the peer's
+        // speed in the notes over its speed here, in the same repetitions. Met when every peer
+        // carries it over.
+        std::string carried, ratios;
+        double lowest = 1e30;
+        for (const ReferenceClock& c : tp.peers)
+        {
+            const double here = tp.triangles / median(c.cpu) / 1e3;
+            const double equivalent = tp.triangles / p[0].cpu / 1e3 * c.notes_mtri_per_s / here;
+            lowest = std::min(lowest, equivalent);
+            carried += (carried.empty() ? "" : " / ") + fmt(equivalent, 1);
+            ratios += std::string(ratios.empty() ? "" : "; ") + c.name + " " + fmt(here, 1) + " here, " +
+                      fmt(c.notes_mtri_per_s, 1) + " in the notes";
+        }
+        targets.push_back({"speed, carried over by the notes' peers: the line above at >= 30 M triangles/s on the "
+                           "machine of `../shared/notes/peers.md`, each reference peer timed beside it",
+                           carried + " M triangles/s there by optimizeVertexCache / Fifo(16) / StripifierT (" +
+                               ratios + ")",
+                           lowest >= 30});
     }
 
     // ---- Markdown ----
@@ -507,6 +530,11 @@ BenchOutput run_bench(const BenchConfig& config)
     for (const Pipeline& p : pipelines(tp))
         md << "| **" << p.name << "** | | " << fmt(p.wall, 1) << " | " << fmt(tp.triangles / p.wall / 1e3, 1)
            << " | " << fmt(p.cpu, 1) << " | " << fmt(tp.triangles / p.cpu / 1e3, 1) << " |\n";
+    for (const ReferenceClock& c : tp.peers)
+        md << "| peer, in the same repetitions: " << c.name << " (notes: " << fmt(c.notes_mtri_per_s, 1)
+           << " M tri/s) | " << fmt(mean(c.wall), 1) << " | " << fmt(median(c.wall), 1) << " | "
+           << fmt(tp.triangles / median(c.wall) / 1e3, 1) << " | " << fmt(median(c.cpu), 1) << " | "
+           << fmt(tp.triangles / median(c.cpu) / 1e3, 1) << " |\n";
     md << "\n## Per mesh\n";
     for (const MeshEntry& e : meshes)
     {
@@ -590,7 +618,11 @@ BenchOutput run_bench(const BenchConfig& config)
     nlohmann::json stages = nlohmann::json::array();
     for (const Stage* st : tp.all())
         stages.push_back({{"stage", st->name}, {"ms", st->wall}, {"cpu_ms", st->cpu}});
-    j["throughput_torus_1000"] = {{"triangles", tp.triangles}, {"stages", stages}};
+    nlohmann::json peers = nlohmann::json::array();
+    for (const ReferenceClock& c : tp.peers)
+        peers.push_back(
+            {{"peer", c.name}, {"notes_mtri_per_s", c.notes_mtri_per_s}, {"ms", c.wall}, {"cpu_ms", c.cpu}});
+    j["throughput_torus_1000"] = {{"triangles", tp.triangles}, {"stages", stages}, {"reference_peers", peers}};
     return {md.str(), j.dump(1) + "\n"};
 }
 

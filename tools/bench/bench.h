@@ -55,6 +55,23 @@ template <class F> void timed(std::vector<double>& wall, std::vector<double>& cp
 std::vector<OrderResult> run_peers(const std::vector<uint32_t>& triangles, uint32_t num_vertices,
                                    unsigned reps);
 
+// The peers whose speed ../shared/notes/peers.md records on the 1000 x 1000 torus, with that
+// speed. The notes come from another machine, and this shared one runs the same code several
+// times slower or faster from day to day; timing these peers again beside hamstrip, in the same
+// run, gives each one's ratio between the two machines, which carries the notes' absolute speed
+// targets over to this one.
+struct ReferenceClock
+{
+    const char* name;
+    double notes_mtri_per_s; // the notes' figure
+    std::vector<double> wall, cpu; // ms, one per run here
+};
+std::vector<ReferenceClock> reference_clocks();
+// Runs each reference peer once on `triangles` (the torus's (v0,v2) triangulation), appending
+// its times to `clocks` (from reference_clocks()).
+void time_reference_peers(const std::vector<uint32_t>& triangles, uint32_t num_vertices,
+                          std::vector<ReferenceClock>& clocks);
+
 // ACMR at 16 / 32 / 64 from fifo_cache_misses, asserted equal to meshopt_analyzeVertexCache(
 // ..., k, 0, 0). Throws std::logic_error on any disagreement. Counts every comparison.
 void measure_acmr(const std::vector<uint32_t>& triangles, uint32_t num_vertices, double acmr[3]);

@@ -20,7 +20,50 @@ namespace
 
 uint64_t g_crosschecks = 0;
 
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+// OpenMesh's mesh of the triangles; returns how many it refused (it needs a consistent
+// orientation, which a Klein bottle has not).
+size_t fill_openmesh(TriMesh& mesh, const std::vector<uint32_t>& tris, uint32_t nv)
+{
+    for (uint32_t v = 0; v < nv; ++v)
+        mesh.add_vertex(TriMesh::Point(0, 0, 0));
+    size_t refused = 0;
+    // A refused face is an expected outcome here (reported in the table), not console noise.
+    omerr().disable();
+    for (size_t t = 0; t < tris.size() / 3; ++t)
+    {
+        const TriMesh::VertexHandle vh[3] = {TriMesh::VertexHandle(int(tris[3 * t])),
+                                             TriMesh::VertexHandle(int(tris[3 * t + 1])),
+                                             TriMesh::VertexHandle(int(tris[3 * t + 2]))};
+        if (!mesh.add_face(vh[0], vh[1], vh[2]).is_valid()) ++refused;
+    }
+    omerr().enable();
+    return refused;
+}
+
 } // namespace
+
+std::vector<ReferenceClock> reference_clocks()
+{
+    // ../shared/notes/peers.md, "Speed (single thread, 1000x1000 torus, 2M triangles)".
+    return {{"meshopt_optimizeVertexCache", 7.8, {}, {}},
+            {"meshopt_optimizeVertexCacheFifo k=16", 37.0, {}, {}},
+            {"OpenMesh StripifierT (its mesh already built)", 18.4, {}, {}}};
+}
+
+void time_reference_peers(const std::vector<uint32_t>& tris, uint32_t nv, std::vector<ReferenceClock>& clocks)
+{
+    std::vector<uint32_t> order(tris.size());
+    timed(clocks[0].wall, clocks[0].cpu,
+          [&] { meshopt_optimizeVertexCache(order.data(), tris.data(), tris.size(), nv); });
+    timed(clocks[1].wall, clocks[1].cpu,
+          [&] { meshopt_optimizeVertexCacheFifo(order.data(), tris.data(), tris.size(), nv, 16); });
+    TriMesh mesh;
+    if (fill_openmesh(mesh, tris, nv) != 0) throw std::logic_error("OpenMesh refused the reference torus");
+    OpenMesh::StripifierT<TriMesh> stripifier(mesh);
+    timed(clocks[2].wall, clocks[2].cpu, [&] { stripifier.stripify(); });
+}
 
 uint64_t crosschecks_done()
 {
@@ -113,21 +156,8 @@ std::vector<OrderResult> run_peers(const std::vector<uint32_t>& tris, uint32_t n
     {
         OrderResult r;
         r.order = "OpenMesh StripifierT";
-        using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
-        Mesh mesh;
-        for (uint32_t v = 0; v < nv; ++v)
-            mesh.add_vertex(Mesh::Point(0, 0, 0));
-        size_t refused = 0;
-        // A refused face is an expected outcome here (reported in the table), not console noise.
-        omerr().disable();
-        for (size_t t = 0; t < nt; ++t)
-        {
-            const Mesh::VertexHandle vh[3] = {Mesh::VertexHandle(int(tris[3 * t])),
-                                              Mesh::VertexHandle(int(tris[3 * t + 1])),
-                                              Mesh::VertexHandle(int(tris[3 * t + 2]))};
-            if (!mesh.add_face(vh[0], vh[1], vh[2]).is_valid()) ++refused;
-        }
-        omerr().enable();
+        TriMesh mesh;
+        const size_t refused = fill_openmesh(mesh, tris, nv);
         if (refused)
         {
             // OpenMesh's halfedge mesh needs a consistent orientation (a Klein bottle has none).
@@ -140,7 +170,7 @@ std::vector<OrderResult> run_peers(const std::vector<uint32_t>& tris, uint32_t n
         std::vector<uint32_t> drawn;
         for (unsigned i = 0; i < reps; ++i)
         {
-            OpenMesh::StripifierT<Mesh> stripifier(mesh);
+            OpenMesh::StripifierT<TriMesh> stripifier(mesh);
             timed(r.ms, r.cpu_ms, [&] { stripifier.stripify(); });
             if (i + 1 < reps) continue;
             drawn.clear();
