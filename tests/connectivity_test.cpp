@@ -494,6 +494,13 @@ TEST_CASE("build_quad_mesh: twins and edge ids equal an edge map; diagnostics eq
         CHECK(m.twin == e.twin);
         CHECK(m.edge == e.edge);
         CHECK(m.edge_halfedge == e.edge_halfedge);
+        // Far more vertices than any closed quad mesh of this size uses: the general checks
+        // build it, with the same result.
+        QuadMesh sparse;
+        REQUIRE(build_quad_mesh(8 * p.num_vertices() + 64, p.face_sizes, p.indices, sparse).ok());
+        CHECK(sparse.twin == e.twin);
+        CHECK(sparse.edge == e.edge);
+        CHECK(sparse.edge_halfedge == e.edge_halfedge);
         for (const PolyMesh& b : broken_variants(p))
         {
             const Diagnostic general = validate_polygon_mesh(b.num_vertices(), b.face_sizes, b.indices);

@@ -543,12 +543,15 @@ Diagnostic build_from_quads(uint32_t num_vertices, std::vector<uint32_t>&& quads
     out = QuadMesh{};
     const uint32_t nh = uint32_t(quads.size());
     Diagnostic d;
-    const bool fits = !quads.empty() && quads.size() < size_t(invalid_index);
+    // The fast path's scratch is 17 bytes a vertex. A closed quad mesh uses at most F + 2
+    // vertices per component, so more vertices than halfedges means many unreferenced ones;
+    // those meshes go to the general checks, whose scratch is 4 bytes a vertex.
+    const bool fits = !quads.empty() && quads.size() < size_t(invalid_index) && num_vertices <= quads.size();
     if (!fits || !build_clean_quads(num_vertices, quads, twin, edge, edge_halfedge, d))
     {
-        // The general checks, which name the first problem. Only a mesh the fast path refused
-        // gets here; were the two ever to disagree on a clean mesh, this still builds it
-        // correctly (and the tests compare both on good and broken meshes). edge_halfedge first serves as the V + 1 bucket ends; reserving its final size up
+        // The general checks, which name the first problem. They also build a clean mesh: one
+        // with more vertices than halfedges, or, were the two paths ever to disagree, one the
+        // fast path refused (the tests compare both on good and broken meshes). edge_halfedge first serves as the V + 1 bucket ends; reserving its final size up
         // front keeps the later resize from reallocating.
         detail::reserve_huge(edge_halfedge, std::max<size_t>(quads.size() / 2, size_t(num_vertices) + 1));
         d = check_and_count_quads(num_vertices, quads, edge_halfedge);
