@@ -164,9 +164,7 @@ Diagnostic check_and_count_quads(uint32_t num_vertices, std::span<const uint32_t
     for (size_t f = 0; f < nf; ++f, q += 4)
     {
         const uint32_t a = q[0], b = q[1], c = q[2], e = q[3];
-        const bool bad = (a >= num_vertices) | (b >= num_vertices) | (c >= num_vertices) | (e >= num_vertices) |
-                         (a == b) | (a == c) | (a == e) | (b == c) | (b == e) | (c == e);
-        if (bad)
+        if (detail::quad_is_bad(a, b, c, e, num_vertices))
         {
             const uint32_t four[1] = {4};
             Diagnostic d = check_faces(num_vertices, four, std::span<const uint32_t>(q, 4), true);
@@ -498,6 +496,22 @@ Diagnostic validate_polygon_mesh(uint32_t num_vertices, std::span<const uint32_t
 namespace
 {
 
+// A visit(h, twin[h]) for a pass over the halfedges in order that numbers the edges in the
+// order of their lower halfedge: ids[h] for every halfedge, first[e] for every edge. The
+// split's union-find then walks memory roughly in face order.
+struct EdgeNumbering
+{
+    uint32_t* ids;
+    uint32_t* first;
+    uint32_t count = 0;
+    void operator()(uint32_t h, uint32_t t)
+    {
+        if (t <= h) return;
+        ids[h] = ids[t] = count;
+        first[count++] = h;
+    }
+};
+
 // The fast path of build_from_quads: one pass matches the edges and joins the faces
 // (quad_edge_match.h), then come the vertex fans and the edge numbering. Returns false,
 // leaving the buffers as scratch, when the one pass cannot vouch for the mesh; the general
@@ -515,20 +529,14 @@ bool build_clean_quads(uint32_t num_vertices, const std::vector<uint32_t>& quads
         detail::match_quad_edges(num_vertices, quads, twin.data(), edge.data(),
                                  reinterpret_cast<uint8_t*>(edge_halfedge.data()), parts);
     if (!r.clean) return false;
-    // The edges are numbered in the order of their lower halfedge, on the fan check's pass
-    // over the twins. The split's union-find then walks memory roughly in face order.
+    // The edges are numbered on the fan check's pass over the twins.
     edge.resize(nh);
     edge_halfedge.resize(nh / 2);
-    uint32_t* ids = edge.data();
-    uint32_t* first = edge_halfedge.data();
-    uint32_t ne = 0;
+    EdgeNumbering numbering{edge.data(), edge_halfedge.data()};
     const QuadLayout m{quads.data(), nf};
-    d = check_vertex_fans(num_vertices, m, twin, [ids, first, &ne](uint32_t h, uint32_t t) {
-        if (t <= h) return;
-        ids[h] = ids[t] = ne;
-        first[ne++] = h;
-    });
+    d = check_vertex_fans(num_vertices, m, twin, numbering);
     if (!d.ok()) return true;
+    assert(numbering.count == nh / 2);
     d = r.faces_joined ? disconnected_check(parts, nf) : check_connected(m, twin, [](uint32_t, uint32_t) {});
     return true;
 }
@@ -551,7 +559,8 @@ Diagnostic build_from_quads(uint32_t num_vertices, std::vector<uint32_t>&& quads
     {
         // The general checks, which name the first problem. They also build a clean mesh: one
         // with more vertices than halfedges, or, were the two paths ever to disagree, one the
-        // fast path refused (the tests compare both on good and broken meshes). edge_halfedge first serves as the V + 1 bucket ends; reserving its final size up
+        // fast path refused (the tests compare both on good and broken meshes).
+        // edge_halfedge first serves as the V + 1 bucket ends; reserving its final size up
         // front keeps the later resize from reallocating.
         detail::reserve_huge(edge_halfedge, std::max<size_t>(quads.size() / 2, size_t(num_vertices) + 1));
         d = check_and_count_quads(num_vertices, quads, edge_halfedge);
@@ -561,17 +570,9 @@ Diagnostic build_from_quads(uint32_t num_vertices, std::vector<uint32_t>&& quads
         // pass over the twins, when both buffers are free again.
         detail::resize_huge(edge, nh);
         edge_halfedge.resize(std::max<size_t>(nh / 2, size_t(num_vertices) + 1));
-        uint32_t* ids = edge.data();
-        uint32_t* first = edge_halfedge.data();
-        uint32_t ne = 0;
-        d = check_topology(num_vertices, QuadLayout{quads.data(), nh / 4}, twin, edge_halfedge, edge,
-                           [ids, first, &ne](uint32_t h, uint32_t t) {
-                               if (t <= h) return;
-                               ids[h] = ids[t] = ne;
-                               first[ne++] = h;
-                           });
-        if (!d.ok()) return d;
-        assert(ne == nh / 2);
+        EdgeNumbering numbering{edge.data(), edge_halfedge.data()};
+        d = check_topology(num_vertices, QuadLayout{quads.data(), nh / 4}, twin, edge_halfedge, edge, numbering);
+        assert(!d.ok() || numbering.count == nh / 2);
         edge_halfedge.resize(nh / 2);
     }
     if (!d.ok()) return d;

@@ -116,9 +116,7 @@ QuadMatchResult match_quad_edges(uint32_t num_vertices, std::span<const uint32_t
     for (uint32_t f = 0; f < nf && ok; ++f, q += 4)
     {
         const uint32_t a = q[0], b = q[1], c = q[2], d = q[3];
-        const bool bad = (a >= num_vertices) | (b >= num_vertices) | (c >= num_vertices) | (d >= num_vertices) |
-                         (a == b) | (a == c) | (a == d) | (b == c) | (b == d) | (c == d);
-        if (bad) return {};
+        if (quad_is_bad(a, b, c, d, num_vertices)) return {};
         root = f;
         add(4 * f, a, b);
         add(4 * f + 1, b, c);

@@ -22,6 +22,15 @@
 namespace hamstrip::detail
 {
 
+// True when a quad (a, b, c, d) has an index out of range or a repeated vertex: one OR of
+// flags and six comparisons, so that a clean face costs no branch. The same test gates both
+// the one-pass matcher and connectivity.cpp's general per-face checks.
+inline bool quad_is_bad(uint32_t a, uint32_t b, uint32_t c, uint32_t d, uint32_t num_vertices)
+{
+    return (a >= num_vertices) | (b >= num_vertices) | (c >= num_vertices) | (d >= num_vertices) | (a == b) |
+           (a == c) | (a == d) | (b == c) | (b == d) | (c == d);
+}
+
 // Slots per vertex. A vertex is the lower endpoint of about half its edges, so 4 covers every
 // vertex of valence 4 however the vertices are numbered, and most of valence 5 to 8.
 inline constexpr uint32_t quad_match_slots = 4;

@@ -222,7 +222,7 @@ struct Throughput
         return {&conn_fresh, &conn_reused, &split_random, &split_default, &strip_fresh, &strip_reused};
     }
     // The notes' reference peers, timed in the same repetitions on the same torus.
-    std::vector<ReferenceClock> peers = reference_clocks();
+    std::vector<ReferenceClock> peers;
 };
 
 Throughput measure_throughput(unsigned reps)
@@ -234,7 +234,7 @@ Throughput measure_throughput(unsigned reps)
     Strip reused_strip;
     auto build = [&](QuadMesh& m) { build_quad_mesh(poly.num_vertices(), poly.face_sizes, poly.indices, m); };
     build(reused_mesh);
-    const std::vector<uint32_t> triangles = v0v2_triangles(reused_mesh);
+    ReferencePeers reference(v0v2_triangles(reused_mesh), reused_mesh.num_vertices);
     for (unsigned i = 0; i < reps; ++i)
     {
         QuadMesh mesh;
@@ -252,8 +252,9 @@ Throughput measure_throughput(unsigned reps)
         Strip s;
         timed(t.strip_fresh.wall, t.strip_fresh.cpu, [&] { extract_strip(mesh, bits, s); });
         timed(t.strip_reused.wall, t.strip_reused.cpu, [&] { extract_strip(reused_mesh, bits, reused_strip); });
-        time_reference_peers(triangles, mesh.num_vertices, t.peers);
+        reference.time_once();
     }
+    t.peers = std::move(reference.clocks);
     return t;
 }
 

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <ctime>
 #include <stdexcept>
 #include <string>
@@ -66,11 +67,21 @@ struct ReferenceClock
     double notes_mtri_per_s; // the notes' figure
     std::vector<double> wall, cpu; // ms, one per run here
 };
-std::vector<ReferenceClock> reference_clocks();
-// Runs each reference peer once on `triangles` (the torus's (v0,v2) triangulation), appending
-// its times to `clocks` (from reference_clocks()).
-void time_reference_peers(const std::vector<uint32_t>& triangles, uint32_t num_vertices,
-                          std::vector<ReferenceClock>& clocks);
+// The reference peers on one triangle list (the torus's (v0,v2) triangulation), with
+// OpenMesh's mesh of it built once, outside every timing, as the notes time StripifierT.
+class ReferencePeers
+{
+public:
+    ReferencePeers(std::vector<uint32_t> triangles, uint32_t num_vertices);
+    ~ReferencePeers();
+    // Runs each reference peer once, appending its times to clocks.
+    void time_once();
+    std::vector<ReferenceClock> clocks;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 // ACMR at 16 / 32 / 64 from fifo_cache_misses, asserted equal to meshopt_analyzeVertexCache(
 // ..., k, 0, 0). Throws std::logic_error on any disagreement. Counts every comparison.

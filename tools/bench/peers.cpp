@@ -44,24 +44,38 @@ size_t fill_openmesh(TriMesh& mesh, const std::vector<uint32_t>& tris, uint32_t 
 
 } // namespace
 
-std::vector<ReferenceClock> reference_clocks()
+struct ReferencePeers::Impl
 {
+    std::vector<uint32_t> tris, order;
+    uint32_t nv = 0;
+    TriMesh mesh;
+};
+
+ReferencePeers::ReferencePeers(std::vector<uint32_t> triangles, uint32_t num_vertices)
     // ../shared/notes/peers.md, "Speed (single thread, 1000x1000 torus, 2M triangles)".
-    return {{"meshopt_optimizeVertexCache", 7.8, {}, {}},
-            {"meshopt_optimizeVertexCacheFifo k=16", 37.0, {}, {}},
-            {"OpenMesh StripifierT (its mesh already built)", 18.4, {}, {}}};
+    : clocks{{"meshopt_optimizeVertexCache", 7.8, {}, {}},
+             {"meshopt_optimizeVertexCacheFifo k=16", 37.0, {}, {}},
+             {"OpenMesh StripifierT (its mesh already built)", 18.4, {}, {}}},
+      impl_(std::make_unique<Impl>())
+{
+    impl_->tris = std::move(triangles);
+    impl_->order.resize(impl_->tris.size());
+    impl_->nv = num_vertices;
+    if (fill_openmesh(impl_->mesh, impl_->tris, num_vertices) != 0)
+        throw std::logic_error("OpenMesh refused the reference torus");
 }
 
-void time_reference_peers(const std::vector<uint32_t>& tris, uint32_t nv, std::vector<ReferenceClock>& clocks)
+ReferencePeers::~ReferencePeers() = default;
+
+void ReferencePeers::time_once()
 {
-    std::vector<uint32_t> order(tris.size());
+    const std::vector<uint32_t>& tris = impl_->tris;
+    uint32_t* order = impl_->order.data();
     timed(clocks[0].wall, clocks[0].cpu,
-          [&] { meshopt_optimizeVertexCache(order.data(), tris.data(), tris.size(), nv); });
+          [&] { meshopt_optimizeVertexCache(order, tris.data(), tris.size(), impl_->nv); });
     timed(clocks[1].wall, clocks[1].cpu,
-          [&] { meshopt_optimizeVertexCacheFifo(order.data(), tris.data(), tris.size(), nv, 16); });
-    TriMesh mesh;
-    if (fill_openmesh(mesh, tris, nv) != 0) throw std::logic_error("OpenMesh refused the reference torus");
-    OpenMesh::StripifierT<TriMesh> stripifier(mesh);
+          [&] { meshopt_optimizeVertexCacheFifo(order, tris.data(), tris.size(), impl_->nv, 16); });
+    OpenMesh::StripifierT<TriMesh> stripifier(impl_->mesh);
     timed(clocks[2].wall, clocks[2].cpu, [&] { stripifier.stripify(); });
 }
 

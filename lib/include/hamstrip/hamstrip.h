@@ -87,9 +87,9 @@ struct QuadMesh
 // index_out_of_range, degenerate_face (face order), non_manifold_edge, boundary_edge,
 // non_manifold_vertex, disconnected.
 // O(V + F) time and memory (edges matched at their lower vertex: one pass for clean all-quad
-// input, a counting sort for the rest). The buffers `out`
-// already holds are reused as scratch space and for the result, so rebuilding into the same
-// QuadMesh allocates nothing new; on failure `out` is left empty.
+// input, a counting sort for the rest). The buffers `out` already holds are reused as scratch
+// space and for the result, so rebuilding into the same QuadMesh allocates nothing new; on
+// failure `out` is left empty.
 Diagnostic build_quad_mesh(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
                            std::span<const uint32_t> indices, QuadMesh& out);
 
