@@ -70,6 +70,56 @@ TEST_CASE("hamiltonian_split: 100 random seeds on several meshes", "[split]")
     }
 }
 
+// The triangle cycles of a split, counted by walking them (no union-find): each walk enters
+// a triangle across one original edge and leaves across the other, as extract_strip does.
+static uint32_t cycles_by_walking(const QuadMesh& mesh, const std::vector<uint8_t>& bits)
+{
+    const uint32_t nf = mesh.num_faces();
+    std::vector<uint8_t> seen(2 * size_t(nf), 0);
+    auto triangle_of = [&](uint32_t h) { return 2 * (h >> 2) + (((h - (bits[h >> 2] & 1u)) & 3u) >> 1); };
+    uint32_t cycles = 0;
+    for (uint32_t t = 0; t < 2 * nf; ++t)
+    {
+        if (seen[t]) continue;
+        ++cycles;
+        const uint32_t f = t >> 1, b = bits[f] & 1u;
+        uint32_t h = 4 * f + ((b + 2 * (t & 1u)) & 3u); // an original edge of triangle t
+        while (!seen[triangle_of(h)])
+        {
+            seen[triangle_of(h)] = 1;
+            h = mesh.twin[(bits[h >> 2] & 1u) ? h ^ 3u : h ^ 1u];
+        }
+    }
+    return cycles;
+}
+
+TEST_CASE("count_cycles and cycles_before_join equal the cycles found by walking", "[split]")
+{
+    std::vector<PolyMesh> meshes = {make_cube(0), make_cube(2), make_klein(5, 4), make_klein(8, 9),
+                                    make_genus(2, 1), make_genus(3, 2)};
+    for (uint32_t n = 3; n <= 9; n += 2)
+        for (uint32_t m = 3; m <= 10; m += 3)
+            meshes.push_back(make_torus(n, m));
+    for (size_t i = 0; i < meshes.size(); ++i)
+    {
+        const QuadMesh mesh = test::quad_mesh(meshes[i]);
+        const uint32_t nf = mesh.num_faces();
+        for (uint64_t seed = 0; seed < 22; ++seed)
+        {
+            INFO("mesh " << i << " seed " << seed);
+            // Seeds 0 and 1 are the constant bits, which give the most cycles.
+            std::vector<uint8_t> bits = seed < 2 ? std::vector<uint8_t>(nf, uint8_t(seed))
+                                                 : test::random_bits(nf, 31 * seed + i);
+            const uint32_t walked = cycles_by_walking(mesh, bits);
+            CHECK(count_cycles(mesh, bits) == walked);
+            const SplitStats st = hamiltonian_split(mesh, bits);
+            CHECK(st.cycles_before_join == walked);
+            CHECK(st.flips + 1 == walked);
+            CHECK(cycles_by_walking(mesh, bits) == 1);
+        }
+    }
+}
+
 TEST_CASE("hamiltonian_split: a restricted flip set that is too small is reported", "[split]")
 {
     // All-zero bits on a 6 x 6 torus give several cycles; an empty-but-explicit S cannot join

@@ -16,11 +16,11 @@ namespace
 
 // PartitionEdges (figure 7): triangle 2f holds halfedges 4f+b and 4f+b+1, triangle 2f+1 the
 // other two; joining each triangle's two edges puts every cycle's edges in one set.
-detail::UnionFind partition_edges(const QuadMesh& mesh, std::span<const uint8_t> bits)
+detail::IndexUnionFind partition_edges(const QuadMesh& mesh, std::span<const uint8_t> bits)
 {
     const uint32_t nf = mesh.num_faces();
     const uint32_t* edge = mesh.edge.data();
-    detail::UnionFind cycles(mesh.num_edges());
+    detail::IndexUnionFind cycles(mesh.num_edges());
     for (uint32_t f = 0; f < nf; ++f)
     {
         const uint32_t b = bits[f] & 1u;
@@ -43,7 +43,7 @@ SplitStats hamiltonian_split(const QuadMesh& mesh, std::vector<uint8_t>& bits,
                              std::span<const uint32_t> flip_candidates)
 {
     assert(bits.size() == mesh.num_faces());
-    detail::UnionFind cycles = partition_edges(mesh, bits);
+    detail::IndexUnionFind cycles = partition_edges(mesh, bits);
     SplitStats stats;
     stats.cycles_before_join = cycles.sets();
 

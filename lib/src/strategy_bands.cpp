@@ -18,6 +18,7 @@
 // tree and JoinCycles runs over the faces it leaves out, S, in level order.
 #include "strategy_bands.h"
 #include "huge_pages.h"
+#include "prefetch.h"
 
 #include <algorithm>
 
@@ -75,16 +76,6 @@ struct Adjacency
     }
 };
 
-// A hint to the memory system, with no effect on results; a no-op where the compiler has none.
-inline void prefetch(const void* p)
-{
-#if defined(__GNUC__) || defined(__clang__)
-    __builtin_prefetch(p);
-#else
-    (void)p;
-#endif
-}
-
 // Breadth-first levels from `source` into `level` (all invalid_index on entry); returns whether
 // an edge joins two equal levels.
 bool bfs(const Adjacency& adj, uint32_t source, std::vector<uint32_t>& level, std::vector<uint32_t>& queue)
@@ -104,8 +95,8 @@ bool bfs(const Adjacency& adj, uint32_t source, std::vector<uint32_t>& level, st
         // dependent chain, start[v] and then nbr[start[v]]. Loading each link a fixed distance
         // ahead overlaps those misses (measured, thread CPU time per search: 1000 x 1000 torus
         // 75 -> 33 ms, 4000 x 4000 torus 3.3 -> 1.2 s; a third stage for lv[w] gained nothing).
-        if (qi + 32 < tail) prefetch(start + q[qi + 32]);
-        if (qi + 16 < tail) prefetch(nbr + start[q[qi + 16]]);
+        if (qi + 32 < tail) detail::prefetch(start + q[qi + 32]);
+        if (qi + 16 < tail) detail::prefetch(nbr + start[q[qi + 16]]);
         const uint32_t v = q[qi], l = lv[v];
         for (uint32_t i = start[v], e = start[v + 1]; i < e; ++i)
         {
@@ -266,6 +257,10 @@ uint64_t strip_fifo_misses(const QuadMesh& mesh, std::span<const uint8_t> bits, 
         const uint32_t f = h >> 2, bf = bit[f] & 1u, l = (h - bf) & 3u;
         const uint32_t base = bf + 2 * (l >> 1);
         const uint32_t* c = corners + 4 * f;
+        // The face ahead across the opposite edge, fetched early as in extract_strip.
+        const uint32_t ahead = twin[h ^ 2u] & ~3u;
+        detail::prefetch(twin + ahead);
+        detail::prefetch(corners + ahead);
         load(c[base & 3u]);
         load(c[(base + 1) & 3u]);
         load(c[(base + 2) & 3u]);

@@ -6,6 +6,7 @@
 // a triangle is entered across one of its two original edges and left across the other.
 #include "hamstrip/hamstrip.h"
 #include "huge_pages.h"
+#include "prefetch.h"
 
 #include <algorithm>
 #include <cassert>
@@ -70,6 +71,15 @@ bool extract_strip(const QuadMesh& mesh, std::span<const uint8_t> bits, Strip& o
     // from both of its ends) did not pay off: with one load per step the loop is nearly as
     // bound by its stores and its scattered reads of corners, and the extra state and the
     // joins cost about what the overlap saved.
+    //
+    // What does pay is a guess at where the cycle goes later: the face across the edge
+    // opposite the entry (h ^ 2) is the one a cycle crossing the quad straight on reaches, and
+    // a cycle that fills the surface comes back there soon. Its twin entry sits in the line
+    // the walk is loading anyway, so fetching that face's twin and corner lines ahead costs one
+    // load from L1 and two prefetches a step (measured, thread CPU time per triangle, random
+    // diagonals on n x n tori: 13.1 -> 9.4 ns at n = 1000 and 13.3 -> 8.9 ns at n = 4000, the
+    // same at n = 100; also fetching the other exit's face, or the faces two steps out, gained
+    // nothing more).
     const uint32_t* const ids_end = ids + nt;
     uint32_t h = h_start; // the halfedge through which the current triangle is entered
     for (;;)
@@ -78,6 +88,9 @@ bool extract_strip(const QuadMesh& mesh, std::span<const uint8_t> bits, Strip& o
         const uint32_t bf = bit[f] & 1u;
         const uint32_t l = (h - bf) & 3u;
         const uint32_t* c = corners + 4 * f;
+        const uint32_t ahead = twin[h ^ 2u] & ~3u;
+        detail::prefetch(twin + ahead);
+        detail::prefetch(corners + ahead);
         const uint32_t base = bf + (l & 2u); // first corner of this triangle in quad winding
         const uint32_t v0 = c[base & 3u], v1 = c[(base + 1) & 3u], v2 = c[(base + 2) & 3u];
         *ids++ = 2 * f + (l >> 1);

@@ -1,10 +1,17 @@
-// Disjoint-set forest (Tarjan's union-find) with path halving and union by size.
-// Internal to the core: the split (paper, fig. 7) partitions mesh edges into triangle cycles.
+// Disjoint-set forests. Internal to the core.
+//   * UnionFind: Tarjan's, with path halving and union by size: near-constant amortised cost
+//     (inverse Ackermann) on any sequence of operations. The general mesh checks, the spanning
+//     forests and the subdivision use it.
+//   * IndexUnionFind: Rem's algorithm with splicing, for the two hot loops of the `strip`
+//     pipeline: the split (paper, fig. 7), which partitions mesh edges into triangle cycles and
+//     then joins the cycles, and the one-pass edge matcher's face components.
 #pragma once
 
 #include "huge_pages.h"
 
 #include <cstdint>
+#include <numeric>
+#include <utility>
 #include <vector>
 
 namespace hamstrip::detail
@@ -54,6 +61,72 @@ public:
 private:
     std::vector<int32_t> parent_; // parent index, or -(size) at a root
     int64_t sets_delta_ = 0;
+};
+
+// Rem's union-find with splicing (Dijkstra, "A Discipline of Programming", 1976; compared
+// with the alternatives by Patwary, Blair and Manne, 2010). A parent always has a lower index
+// than its child, so the root is the lowest index of its set, and a join walks up from both
+// elements at once, always from the one with the higher parent: if the two are in one set the
+// walks meet below the root and stop there, and on the way each node passed is spliced under
+// the other side's higher parent, which shortens both paths.
+//
+// Why the split uses it: JoinCycles asks "same cycle?" once per face and the answer is mostly
+// yes, which this answers without reaching the roots; and the edges are numbered in face
+// order, so linking by index keeps the roots at the start of the array, where the sweep in
+// face order has been. Measured against UnionFind on the same PartitionEdges + JoinCycles,
+// thread CPU time per triangle, random diagonals on n x n tori: 11.4 -> 9.4 ns (n = 100),
+// 13.2 -> 10.9 ns (n = 1000), 13.5 -> 12.0 ns (n = 4000); the sets, and so the flips, are the
+// same. The price is the bound: linking by index gives O(log n) amortised per operation in
+// the worst case (Tarjan and van Leeuwen, 1984) instead of the inverse Ackermann of union by
+// size; the split's time per triangle stays flat from 10k to 16M faces (docs/scale.md).
+class IndexUnionFind
+{
+public:
+    explicit IndexUnionFind(uint32_t n) : sets_(n)
+    {
+        resize_huge(parent_, n);
+        std::iota(parent_.begin(), parent_.end(), 0u);
+    }
+
+    // Joins the sets of a and b; returns false if they were already one set.
+    bool join(uint32_t a, uint32_t b)
+    {
+        uint32_t* p = parent_.data();
+        while (p[a] != p[b])
+        {
+            if (p[a] < p[b]) std::swap(a, b);
+            // Now p[a] > p[b] >= the root of b's set. A root a is the lowest index of its set,
+            // so the sets differ: link it. Otherwise splice a under p[b] and go on up from a's
+            // old parent; either way a's set ends up joined to b's.
+            const uint32_t up = p[a];
+            p[a] = p[b];
+            if (up == a)
+            {
+                --sets_;
+                return true;
+            }
+            a = up;
+        }
+        return false;
+    }
+
+    // Root of x's set (the lowest index in it), with path halving.
+    uint32_t find(uint32_t x)
+    {
+        uint32_t* p = parent_.data();
+        while (p[x] != x)
+        {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        return x;
+    }
+
+    uint32_t sets() const { return sets_; }
+
+private:
+    std::vector<uint32_t> parent_; // parent index; a root is its own parent
+    uint32_t sets_;
 };
 
 } // namespace hamstrip::detail
