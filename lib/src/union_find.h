@@ -73,12 +73,13 @@ private:
 // Why the split uses it: JoinCycles asks "same cycle?" once per face and the answer is mostly
 // yes, which this answers without reaching the roots; and the edges are numbered in face
 // order, so linking by index keeps the roots at the start of the array, where the sweep in
-// face order has been. Measured against UnionFind on the same PartitionEdges + JoinCycles,
-// thread CPU time per triangle, random diagonals on n x n tori: 11.4 -> 9.4 ns (n = 100),
-// 13.2 -> 10.9 ns (n = 1000), 13.5 -> 12.0 ns (n = 4000); the sets, and so the flips, are the
-// same. The price is the bound: linking by index gives O(log n) amortised per operation in
-// the worst case (Tarjan and van Leeuwen, 1984) instead of the inverse Ackermann of union by
-// size; the split's time per triangle stays flat from 10k to 16M faces (docs/scale.md).
+// face order has been. Measured against UnionFind, thread CPU time per triangle of the paper's
+// split (random diagonals + PartitionEdges + JoinCycles) on n x n tori: 7.9 -> 3.6 ns
+// (n = 100), 13.6 -> 11.8 ns (n = 1000), 15.3 -> 14.1 ns (n = 4000); the sets, and so the
+// flips, are the same. The price is the bound: linking by index gives O(log n) amortised per
+// operation in the worst case (Tarjan and van Leeuwen, 1984) instead of the inverse Ackermann
+// of union by size. On meshes the split's time per triangle is flat from 1M to 16M faces
+// (docs/scale.md).
 class IndexUnionFind
 {
 public:
