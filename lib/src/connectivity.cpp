@@ -424,8 +424,7 @@ Diagnostic check_vertex_fans(uint32_t num_vertices, const Layout& m, const std::
 }
 
 // The disconnected diagnostic once `parts` has joined the faces across every edge.
-template <class Sets>
-Diagnostic disconnected_check(Sets& parts, uint32_t nf)
+Diagnostic disconnected_check(detail::UnionFind& parts, uint32_t nf)
 {
     if (parts.sets() < 2) return {};
     Diagnostic d = make(Status::disconnected);
@@ -525,7 +524,7 @@ bool build_clean_quads(uint32_t num_vertices, const std::vector<uint32_t>& quads
     detail::resize_huge(twin, nh);
     detail::resize_huge(edge, std::max<size_t>(nh, size_t(detail::quad_match_slots) * num_vertices));
     detail::resize_huge(edge_halfedge, std::max<size_t>(nh / 2, (size_t(num_vertices) + 3) / 4));
-    detail::IndexUnionFind parts(nf);
+    detail::UnionFind parts(nf);
     const detail::QuadMatchResult r =
         detail::match_quad_edges(num_vertices, quads, twin.data(), edge.data(),
                                  reinterpret_cast<uint8_t*>(edge_halfedge.data()), parts);

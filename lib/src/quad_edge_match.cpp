@@ -67,13 +67,14 @@ int64_t match_overflow(const uint32_t* corners, uint32_t* twin, const uint32_t* 
 } // namespace
 
 QuadMatchResult match_quad_edges(uint32_t num_vertices, std::span<const uint32_t> quads, uint32_t* twin,
-                                 uint32_t* slots, uint8_t* state, IndexUnionFind& parts)
+                                 uint32_t* slots, uint8_t* state, UnionFind& parts)
 {
     std::fill(state, state + num_vertices, uint8_t(0));
     const uint32_t* corners = quads.data();
     const uint32_t nf = uint32_t(quads.size() / 4);
     std::vector<uint64_t> overflow;
     uint64_t pairs = 0;
+    uint32_t root = 0; // the union-find root of the current face's component
     bool ok = true;
 
     // Halfedge h runs from a to b. Its edge is looked for among the slots of its lower
@@ -98,7 +99,7 @@ QuadMatchResult match_quad_edges(uint32_t num_vertices, std::span<const uint32_t
             ++pairs;
             // e lies in an earlier face (a quad without a repeated vertex has no two halfedges
             // on one edge), so this is the join check_connected makes at h, in the same order.
-            parts.join(e >> 2, h >> 2);
+            if (const uint32_t r = parts.find(e >> 2); r != root) root = parts.link(root, r);
             return;
         }
         if (n < quad_match_slots)
@@ -116,6 +117,7 @@ QuadMatchResult match_quad_edges(uint32_t num_vertices, std::span<const uint32_t
     {
         const uint32_t a = q[0], b = q[1], c = q[2], d = q[3];
         if (quad_is_bad(a, b, c, d, num_vertices)) return {};
+        root = f;
         add(4 * f, a, b);
         add(4 * f + 1, b, c);
         add(4 * f + 2, c, d);

@@ -45,11 +45,8 @@ struct QuadMatchResult
 // corner k to corner k+1 of face f). `slots` holds quad_match_slots * num_vertices entries
 // and `state` num_vertices bytes, both scratch whose contents need no initialisation.
 // On a clean result with faces_joined, `parts` (a union-find over faces, fresh) has joined
-// the faces across every edge, as connectivity.cpp's check_connected does, into the same sets.
-// It is Rem's union-find (union_find.h): the face joined to is always an earlier one, so
-// linking by index mostly links the current face, a root, in one step (measured: connectivity
-// of the 1000 x 1000 torus 12.0 -> 11.4 ns per triangle, thread CPU time).
+// the faces across every edge exactly as connectivity.cpp's check_connected would.
 QuadMatchResult match_quad_edges(uint32_t num_vertices, std::span<const uint32_t> quads, uint32_t* twin,
-                                 uint32_t* slots, uint8_t* state, IndexUnionFind& parts);
+                                 uint32_t* slots, uint8_t* state, UnionFind& parts);
 
 } // namespace hamstrip::detail

@@ -1,10 +1,9 @@
 // Disjoint-set forests. Internal to the core.
 //   * UnionFind: Tarjan's, with path halving and union by size: near-constant amortised cost
-//     (inverse Ackermann) on any sequence of operations. The general mesh checks, the spanning
-//     forests and the subdivision use it.
-//   * IndexUnionFind: Rem's algorithm with splicing, for the two hot loops of the `strip`
-//     pipeline: the split (paper, fig. 7), which partitions mesh edges into triangle cycles and
-//     then joins the cycles, and the one-pass edge matcher's face components.
+//     (inverse Ackermann) on any sequence of operations. The mesh checks, the spanning forests
+//     and the subdivision use it.
+//   * IndexUnionFind: Rem's algorithm with splicing, for the split (paper, fig. 7), which
+//     partitions mesh edges into triangle cycles and then joins the cycles.
 #pragma once
 
 #include "huge_pages.h"
@@ -78,7 +77,12 @@ private:
 // (n = 100), 13.6 -> 11.8 ns (n = 1000), 15.3 -> 14.1 ns (n = 4000); the sets, and so the
 // flips, are the same. The price is the bound: linking by index gives O(log n) amortised per
 // operation in the worst case (Tarjan and van Leeuwen, 1984) instead of the inverse Ackermann
-// of union by size. On meshes the split's time per triangle is flat from 1M to 16M faces
+// of union by size, and the gain needs the mesh's faces in a coherent order (as files and
+// subdivision give them): with the faces of the 1000 x 1000 torus shuffled, PartitionEdges +
+// JoinCycles take 26.3 ns/tri against 25.1 with UnionFind (both in one process). The one-pass
+// edge matcher's face components, tried with it too, gained 5 % of connectivity on the torus
+// in order and nothing measurable on shuffled faces, so they keep UnionFind and its bound.
+// On meshes in coherent order the split's time per triangle is flat from 1M to 16M faces
 // (docs/scale.md).
 class IndexUnionFind
 {
@@ -109,18 +113,6 @@ public:
             a = up;
         }
         return false;
-    }
-
-    // Root of x's set (the lowest index in it), with path halving.
-    uint32_t find(uint32_t x)
-    {
-        uint32_t* p = parent_.data();
-        while (p[x] != x)
-        {
-            p[x] = p[p[x]];
-            x = p[x];
-        }
-        return x;
     }
 
     uint32_t sets() const { return sets_; }
