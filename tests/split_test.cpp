@@ -227,3 +227,46 @@ TEST_CASE("hamiltonian_split: the two-quad pillow, whose quads share all four ve
             test::split_and_check(mesh, {b0, b1});
         }
 }
+
+TEST_CASE("verify_strip: a projective plane of three quads, where two faces share three vertices", "[split]")
+{
+    // Found by the core fuzzer: three quads on four vertices, closed, edge-manifold and
+    // non-orientable (V - E + F = 4 - 6 + 3 = 1). Faces 0 and 1 share the vertex set {0, 2, 3}
+    // (and faces 0 and 2 the set {0, 1, 3}), so a triangle's vertices fit two faces, and a
+    // verifier that places each triangle in the first free face that fits refused a valid strip.
+    // Every diagonal choice, under relabelled vertices and rotated faces, must give one strip
+    // that both verifiers accept; a strip with one swap bit changed must be refused.
+    const std::vector<uint32_t> base = {0, 1, 2, 3, 2, 3, 1, 0, 1, 2, 0, 3};
+    std::mt19937_64 rng(2026);
+    for (int trial = 0; trial < 24; ++trial)
+    {
+        std::vector<uint32_t> label = {0, 1, 2, 3};
+        std::vector<uint32_t> quads(base.size());
+        if (trial > 0) std::shuffle(label.begin(), label.end(), rng);
+        for (uint32_t f = 0; f < 3; ++f)
+        {
+            const uint32_t r = trial > 0 ? uint32_t(rng() % 4) : 0;
+            for (uint32_t k = 0; k < 4; ++k)
+                quads[4 * f + k] = label[base[4 * f + (k + r) % 4]];
+        }
+        QuadMesh mesh;
+        REQUIRE(build_quad_mesh(4, std::span<const uint32_t>(quads), mesh).ok());
+        const MeshReport report = analyze_mesh(mesh);
+        REQUIRE(report.euler == 1);
+        REQUIRE_FALSE(report.orientable);
+        for (uint32_t pattern = 0; pattern < 8; ++pattern)
+        {
+            INFO("trial " << trial << " bits " << pattern);
+            const std::vector<uint8_t> bits = {uint8_t(pattern & 1u), uint8_t((pattern >> 1) & 1u),
+                                               uint8_t((pattern >> 2) & 1u)};
+            Strip strip;
+            test::split_and_check(mesh, bits, &strip);
+            for (size_t i = 0; i < strip.swaps.size(); ++i)
+            {
+                std::vector<uint8_t> swaps = strip.swaps;
+                swaps[i] ^= 1u;
+                CHECK_FALSE(verify_strip(mesh, strip.generalized, swaps, {}, true).empty());
+            }
+        }
+    }
+}

@@ -46,8 +46,10 @@ inline std::vector<Tri> gpu_decode(const std::vector<uint32_t>& gl)
     return out;
 }
 
-// The .strip format's rule for generalized strips.
-inline std::vector<Tri> generalized_decode(const std::vector<uint32_t>& g, const std::vector<uint8_t>& s)
+// The .strip format's rule for generalized strips. windows[t], when asked for, is the pair
+// (a, b) triangle t is entered by, which it shares with triangle t - 1 (for t = 0: {g0, g1}).
+inline std::vector<Tri> generalized_decode(const std::vector<uint32_t>& g, const std::vector<uint8_t>& s,
+                                           std::vector<std::pair<uint32_t, uint32_t>>* windows = nullptr)
 {
     std::vector<Tri> out;
     if (g.size() < 3) return out;
@@ -56,6 +58,7 @@ inline std::vector<Tri> generalized_decode(const std::vector<uint32_t>& g, const
     {
         const uint32_t c = g[t + 2];
         out.push_back({a, b, c});
+        if (windows) windows->push_back({a, b});
         if (t + 3 < g.size())
         {
             if (s.at(t)) b = c;
@@ -68,9 +71,10 @@ inline std::vector<Tri> generalized_decode(const std::vector<uint32_t>& g, const
 // Returns "" when the strip is a single closed Hamiltonian cover of the quads' triangulation.
 inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstrip::Strip& s)
 {
+    using Pair = std::pair<uint32_t, uint32_t>;
     const size_t nf = quads.size() / 4, nt = 2 * nf;
-    std::set<std::pair<uint32_t, uint32_t>> edges;          // original edges, sorted pairs
-    std::map<std::pair<uint32_t, uint32_t>, int> directed;   // for the orientation test
+    std::map<Pair, std::vector<size_t>> sides;                 // original edge (sorted pair) -> its faces
+    std::map<Pair, int> directed;                              // for the orientation test
     std::map<Tri, std::vector<std::pair<size_t, int>>> halves; // sorted triangle -> (face, diagonal)
     for (size_t f = 0; f < nf; ++f)
     {
@@ -78,7 +82,7 @@ inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstri
         for (int k = 0; k < 4; ++k)
         {
             const uint32_t u = q[k], v = q[(k + 1) % 4];
-            edges.insert({std::min(u, v), std::max(u, v)});
+            sides[{std::min(u, v), std::max(u, v)}].push_back(f);
             ++directed[{u, v}];
         }
         halves[sorted({q[0], q[1], q[2]})].push_back({f, 0});
@@ -90,62 +94,86 @@ inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstri
     for (auto& [e, n] : directed)
         if (n > 1) oriented = false;
 
-    auto shares_edge = [&](const Tri& a, const Tri& b) {
-        int common = 0;
-        uint32_t c[3];
-        for (uint32_t x : a)
-            if (x == b[0] || x == b[1] || x == b[2]) c[common++] = x;
-        return common == 2 && edges.count({std::min(c[0], c[1]), std::max(c[0], c[1])}) == 1;
-    };
-
-    const std::vector<Tri> gen = generalized_decode(s.generalized, s.swaps);
+    std::vector<Pair> windows;
+    const std::vector<Tri> gen = generalized_decode(s.generalized, s.swaps, &windows);
     const std::vector<Tri> gpu = gpu_decode(s.gl);
     if (s.generalized.size() != nt + 2) return "generalized strip has the wrong length";
     if (s.swaps.size() != nt - 1) return "wrong number of swap bits";
     if (gen.size() != nt) return "generalized strip decodes to " + std::to_string(gen.size()) + " triangles";
     if (gpu.size() != nt) return "GL strip decodes to " + std::to_string(gpu.size()) + " triangles";
     if (s.triangles.size() != 3 * nt) return "triangle list has the wrong length";
-
-    std::map<size_t, std::pair<int, int>> used; // face -> (diagonal, halves seen: bit 0 h0, bit 1 h1)
+    std::vector<Tri> listed(nt);
     for (size_t t = 0; t < nt; ++t)
     {
-        const Tri listed{s.triangles[3 * t], s.triangles[3 * t + 1], s.triangles[3 * t + 2]};
-        if (sorted(gen[t]) != sorted(listed)) return "triangle list differs from generalized at " + std::to_string(t);
-        if (sorted(gpu[t]) != sorted(listed)) return "GL strip differs from the triangle list at " + std::to_string(t);
-        auto it = halves.find(sorted(listed));
-        if (it == halves.end()) return "triangle " + std::to_string(t) + " is not half of a quad";
-        bool placed = false;
-        for (auto [f, d] : it->second)
+        listed[t] = {s.triangles[3 * t], s.triangles[3 * t + 1], s.triangles[3 * t + 2]};
+        if (sorted(gen[t]) != sorted(listed[t])) return "triangle list differs from generalized at " + std::to_string(t);
+        if (sorted(gpu[t]) != sorted(listed[t])) return "GL strip differs from the triangle list at " + std::to_string(t);
+        if (halves.find(sorted(listed[t])) == halves.end()) return "triangle " + std::to_string(t) + " is not half of a quad";
+    }
+
+    // Which quad each triangle is half of. Consecutive triangles share their decoding window,
+    // which must be an original edge, and the next triangle lies in the other quad of that edge.
+    // Following the edges, rather than looking each triangle up by its vertices, matters on a
+    // small mesh where two quads share three vertices (a projective plane of three quads).
+    std::map<size_t, std::pair<int, int>> used; // face -> (diagonal, halves seen: bit 0 h0, bit 1 h1)
+    std::vector<size_t> face_of(nt);
+    auto place = [&](size_t t, size_t f) -> std::string {
+        for (int d : {0, 1})
         {
             auto& u = used[f];
-            if (u.second == 0 || u.first == d)
-            {
-                // The listed triangle must keep its quad's winding: it is a rotation of the
-                // quad's own half. Each half counts once: the same half twice is not a cover.
-                const uint32_t* q = quads.data() + 4 * f;
-                const Tri h0 = d == 0 ? Tri{q[0], q[1], q[2]} : Tri{q[1], q[2], q[3]};
-                const Tri h1 = d == 0 ? Tri{q[2], q[3], q[0]} : Tri{q[3], q[0], q[1]};
-                const int half = cyclic_equal(listed, h0) ? 1 : cyclic_equal(listed, h1) ? 2 : 0;
-                if (half == 0 || (u.second & half)) continue;
-                if (oriented && !cyclic_equal(gpu[t], h0) && !cyclic_equal(gpu[t], h1))
-                    return "GL triangle " + std::to_string(t) + " has the wrong winding";
-                u = {d, u.second | half};
-                placed = true;
-                break;
-            }
+            if (u.second != 0 && u.first != d) continue;
+            // The listed triangle must keep its quad's winding: it is a rotation of the quad's own
+            // half. Each half counts once: the same half twice is not a cover.
+            const uint32_t* q = quads.data() + 4 * f;
+            const Tri h0 = d == 0 ? Tri{q[0], q[1], q[2]} : Tri{q[1], q[2], q[3]};
+            const Tri h1 = d == 0 ? Tri{q[2], q[3], q[0]} : Tri{q[3], q[0], q[1]};
+            const int half = cyclic_equal(listed[t], h0) ? 1 : cyclic_equal(listed[t], h1) ? 2 : 0;
+            if (half == 0 || (u.second & half)) continue;
+            if (oriented && !cyclic_equal(gpu[t], h0) && !cyclic_equal(gpu[t], h1))
+                return "GL triangle " + std::to_string(t) + " has the wrong winding";
+            u = {d, u.second | half};
+            face_of[t] = f;
+            return "";
         }
-        if (!placed) return "triangle " + std::to_string(t) + " covers a quad twice or mixes diagonals";
-        if (t > 0 && !shares_edge(gen[t - 1], gen[t]))
-            return "triangles " + std::to_string(t - 1) + " and " + std::to_string(t) + " share no original edge";
+        return "triangle " + std::to_string(t) + " covers a quad twice or mixes diagonals";
+    };
+    // The quad across window w from quad f, or nf when w is not a side of f.
+    auto across = [&](size_t f, Pair w) {
+        auto it = sides.find({std::min(w.first, w.second), std::max(w.first, w.second)});
+        if (it == sides.end() || it->second.size() != 2) return nf;
+        if (it->second[0] == f) return it->second[1];
+        return it->second[1] == f ? it->second[0] : nf;
+    };
+    auto assign = [&](size_t f0) -> std::string {
+        used.clear();
+        if (std::string e = place(0, f0); !e.empty()) return e;
+        for (size_t t = 1; t < nt; ++t)
+        {
+            const size_t f = across(face_of[t - 1], windows[t]);
+            if (f == nf)
+                return "triangles " + std::to_string(t - 1) + " and " + std::to_string(t) + " share no original edge";
+            if (std::string e = place(t, f); !e.empty()) return e;
+        }
+        return "";
+    };
+    // Every quad the first triangle fits is tried; the first one's problem is reported.
+    std::string problem;
+    bool assigned = false;
+    for (auto [f0, d] : halves.at(sorted(listed[0])))
+    {
+        std::string e = assign(f0);
+        if (e.empty()) { assigned = true; break; }
+        if (problem.empty()) problem = std::move(e);
     }
+    if (!assigned) return problem;
     if (used.size() != nf) return "not every quad is covered";
     for (auto& [f, u] : used)
         if (u.second != 3) return "quad " + std::to_string(f) + " is not covered by both of its triangles";
     if (!s.closed) return "strip is not closed";
-    if (!shares_edge(gen.back(), gen.front())) return "last and first triangles share no original edge";
     const Tri& last = gen.back();
     auto in_last = [&](uint32_t v) { return v == last[0] || v == last[1] || v == last[2]; };
     if (!in_last(s.generalized[0]) || !in_last(s.generalized[1])) return "closing edge is not {g0,g1}";
+    if (across(face_of.back(), windows.front()) != face_of.front()) return "last and first triangles share no original edge";
     return "";
 }
 
