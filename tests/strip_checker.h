@@ -1,5 +1,5 @@
 // An independent strip checker for the tests: decodes both strip forms the way a GPU would and
-// checks them against the raw quad list with plain std::map/std::set, sharing no code with the
+// checks them against the raw quad list with plain std::map, sharing no code with the
 // library's own verify path.
 #pragma once
 
@@ -9,7 +9,6 @@
 #include <array>
 #include <cstdint>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -159,7 +158,7 @@ inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstri
     // Every quad the first triangle fits is tried; the first one's problem is reported.
     std::string problem;
     bool assigned = false;
-    for (auto [f0, d] : halves.at(sorted(listed[0])))
+    for (const auto& [f0, diagonal] : halves.at(sorted(listed[0])))
     {
         std::string e = assign(f0);
         if (e.empty()) { assigned = true; break; }

@@ -257,10 +257,7 @@ uint64_t strip_fifo_misses(const QuadMesh& mesh, std::span<const uint8_t> bits, 
         const uint32_t f = h >> 2, bf = bit[f] & 1u, l = (h - bf) & 3u;
         const uint32_t base = bf + 2 * (l >> 1);
         const uint32_t* c = corners + 4 * f;
-        // The face ahead across the opposite edge, fetched early as in extract_strip.
-        const uint32_t ahead = twin[h ^ 2u] & ~3u;
-        detail::prefetch(twin + ahead);
-        detail::prefetch(corners + ahead);
+        detail::prefetch_face_ahead(twin, corners, h); // as extract_strip does
         load(c[base & 3u]);
         load(c[(base + 1) & 3u]);
         load(c[(base + 2) & 3u]);

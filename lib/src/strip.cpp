@@ -88,9 +88,7 @@ bool extract_strip(const QuadMesh& mesh, std::span<const uint8_t> bits, Strip& o
         const uint32_t bf = bit[f] & 1u;
         const uint32_t l = (h - bf) & 3u;
         const uint32_t* c = corners + 4 * f;
-        const uint32_t ahead = twin[h ^ 2u] & ~3u;
-        detail::prefetch(twin + ahead);
-        detail::prefetch(corners + ahead);
+        detail::prefetch_face_ahead(twin, corners, h);
         const uint32_t base = bf + (l & 2u); // first corner of this triangle in quad winding
         const uint32_t v0 = c[base & 3u], v1 = c[(base + 1) & 3u], v2 = c[(base + 2) & 3u];
         *ids++ = 2 * f + (l >> 1);
