@@ -199,9 +199,11 @@ std::string fmt(double v, int digits = 3)
 }
 
 // Throughput of `hamstrip strip`'s core stages on the 1000 x 1000 torus. Connectivity and
-// strip are timed twice: into fresh objects, as a one-shot `hamstrip strip` runs (the page
-// faults of new memory included), and rebuilt into the same objects, as a tool that
-// processes mesh after mesh (or level after level) would.
+// strip are timed twice: into fresh objects, as a program that links the library and calls it
+// once would run them (glibc's default malloc, the page faults of new memory included), and
+// rebuilt into the same objects, as a tool that processes mesh after mesh (or level after
+// level) would. `bench` is the one command that leaves malloc at its defaults; `hamstrip
+// strip` itself keeps freed memory (heap_policy.h), so its stages reuse its loader's pages.
 struct Stage
 {
     const char* name;

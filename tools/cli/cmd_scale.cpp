@@ -6,7 +6,8 @@
 // connectivity + split + strip, and reports the peak (getrusage) over that baseline.
 //
 // Repetitions after the first are "warm": the child tells malloc to keep the memory it frees
-// (mallopt), so they time the algorithms on memory the process already owns, at every size.
+// (keep_freed_memory, heap_policy.h), so they time the algorithms on memory the process
+// already owns, at every size.
 // Without that, glibc returns blocks over 32 MB to the kernel on free and takes fresh
 // zero-filled pages for the next repetition, while smaller blocks are reused: large meshes
 // would pay page faults that small ones do not, which measures the allocator, not linearity.
@@ -19,6 +20,7 @@
 // averages out, and the smallest mesh is the denominator of the linearity ratio.
 #include "cli_common.h"
 #include "commands.h"
+#include "heap_policy.h"
 
 #include <hamstrip/strategies.h>
 #include <hamstrip/subdiv.h>
@@ -27,7 +29,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <malloc.h>
 #include <ctime>
 #include <fstream>
 #include <sys/resource.h>
@@ -92,8 +93,7 @@ Row measure(const std::string& name, const PolyMesh& mesh, const std::string& st
     r.input_bytes_per_face = double(mesh.indices.size() * sizeof(uint32_t)) / double(r.faces);
     std::vector<double> conn, split, strip;
     const long base_kb = current_rss_kb();
-    ::mallopt(M_MMAP_MAX, 0);       // every block from the heap, which...
-    ::mallopt(M_TRIM_THRESHOLD, -1); // ...is never given back: see the top of this file
+    keep_freed_memory(); // see the top of this file
     auto cpu_ms = [] {
         timespec ts{};
         ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -367,7 +367,7 @@ void register_scale(CLI::App& app)
     c->add_option("--models", o->models, "folder of the real models to subdivide")->capture_default_str();
     c->add_option("--max-faces", o->max_faces, "skip meshes larger than this")->capture_default_str();
     c->add_option("--reps", o->reps, "repetitions per mesh: the first is reported as cold, the median of the others as warm")->capture_default_str();
-    commands().push_back({c, [o] { return run_scale(*o); }});
+    commands().push_back({c, [o] { return run_scale(*o); }, false});
 }
 
 } // namespace hamstrip::cli

@@ -1,5 +1,6 @@
 // Subcommand registry: the list of commands and the dispatch to the selected one.
 #include "commands.h"
+#include "heap_policy.h"
 
 namespace hamstrip::cli
 {
@@ -24,7 +25,11 @@ void register_commands(CLI::App& app)
 int run_selected(CLI::App& app)
 {
     for (const Command& c : commands())
-        if (c.app->parsed()) return c.run();
+        if (c.app->parsed())
+        {
+            if (c.keeps_freed_memory) keep_freed_memory();
+            return c.run();
+        }
     (void)app;
     return 1;
 }

@@ -11,11 +11,14 @@
 namespace hamstrip::cli
 {
 
-// A subcommand: its CLI11 node and the function run when it was selected.
+// A subcommand: its CLI11 node and the function run when it was selected. A command that
+// times memory itself (bench, scale) sets keeps_freed_memory to false: the others run under
+// keep_freed_memory (heap_policy.h).
 struct Command
 {
     CLI::App* app;
     std::function<int()> run;
+    bool keeps_freed_memory = true;
 };
 
 // Every command's registration function appends to this list.
