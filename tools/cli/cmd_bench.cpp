@@ -62,7 +62,7 @@ void register_bench(CLI::App& app)
     c->add_option("--out", o->out, "Markdown report; the JSON goes beside it")->capture_default_str();
     c->add_option("--models", o->config.models_dir, "folder of closed quad OBJ models (default: ../shared/models/closed_quad)");
     c->add_flag("--quick", o->config.quick, "smaller default set (no 1000x1000 torus, no cube level 7), one repetition");
-    commands().push_back({c, [o] { return run_bench_command(*o); }, false});
+    commands().push_back({.app = c, .run = [o] { return run_bench_command(*o); }, .keeps_freed_memory = false});
 }
 
 } // namespace hamstrip::cli

@@ -367,7 +367,7 @@ void register_scale(CLI::App& app)
     c->add_option("--models", o->models, "folder of the real models to subdivide")->capture_default_str();
     c->add_option("--max-faces", o->max_faces, "skip meshes larger than this")->capture_default_str();
     c->add_option("--reps", o->reps, "repetitions per mesh: the first is reported as cold, the median of the others as warm")->capture_default_str();
-    commands().push_back({c, [o] { return run_scale(*o); }, false});
+    commands().push_back({.app = c, .run = [o] { return run_scale(*o); }, .keeps_freed_memory = false});
 }
 
 } // namespace hamstrip::cli
