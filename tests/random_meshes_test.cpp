@@ -77,31 +77,6 @@ PolyMesh merge_random_faces(const PolyMesh& in, Rng& rng, uint32_t merges)
     return out;
 }
 
-// Random vertex relabelling, face order and corner rotation: none may change the answer.
-PolyMesh scramble(const PolyMesh& in, Rng& rng)
-{
-    const uint32_t nv = in.num_vertices(), nf = in.num_faces();
-    std::vector<uint32_t> perm(nv), order(nf), first(nf + 1, 0);
-    std::iota(perm.begin(), perm.end(), 0u);
-    std::shuffle(perm.begin(), perm.end(), rng);
-    std::iota(order.begin(), order.end(), 0u);
-    std::shuffle(order.begin(), order.end(), rng);
-    for (uint32_t f = 0; f < nf; ++f)
-        first[f + 1] = first[f] + in.face_sizes[f];
-    PolyMesh out;
-    out.positions.resize(in.positions.size());
-    for (uint32_t v = 0; v < nv; ++v)
-        for (int c = 0; c < 3; ++c)
-            out.positions[3 * perm[v] + uint32_t(c)] = in.positions[3 * v + uint32_t(c)];
-    for (uint32_t f : order)
-    {
-        const uint32_t n = in.face_sizes[f], r = uniform(rng, 0, n - 1);
-        out.face_sizes.push_back(n);
-        for (uint32_t k = 0; k < n; ++k)
-            out.indices.push_back(perm[in.indices[first[f] + (k + r) % n]]);
-    }
-    return out;
-}
 
 // One random closed quad mesh; `recipe` says how it was made.
 PolyMesh random_quad_mesh(Rng& rng, std::string& recipe)
@@ -155,7 +130,7 @@ PolyMesh random_quad_mesh(Rng& rng, std::string& recipe)
     }
     why << ", scrambled";
     recipe = why.str();
-    return scramble(base, rng);
+    return test::scrambled(base, rng);
 }
 
 } // namespace

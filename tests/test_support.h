@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
@@ -34,6 +35,33 @@ inline std::vector<uint8_t> random_bits(size_t n, uint64_t seed)
     for (auto& b : bits)
         b = uint8_t(rng() & 1u);
     return bits;
+}
+
+// Random vertex relabelling, face order and corner rotation, none of which may change an answer;
+// `extra_vertices` more vertices, referenced by no face, land at random indices.
+inline hamstrip::PolyMesh scrambled(const hamstrip::PolyMesh& in, std::mt19937_64& rng, uint32_t extra_vertices = 0)
+{
+    const uint32_t nv = in.num_vertices() + extra_vertices, nf = in.num_faces();
+    std::vector<uint32_t> perm(nv), order(nf), first(nf + 1, 0);
+    std::iota(perm.begin(), perm.end(), 0u);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    std::iota(order.begin(), order.end(), 0u);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (uint32_t f = 0; f < nf; ++f)
+        first[f + 1] = first[f] + in.face_sizes[f];
+    hamstrip::PolyMesh out;
+    out.positions.assign(3 * size_t(nv), 0.0f);
+    for (uint32_t v = 0; v < in.num_vertices(); ++v)
+        for (uint32_t c = 0; c < 3; ++c)
+            out.positions[3 * size_t(perm[v]) + c] = in.positions[3 * size_t(v) + c];
+    for (uint32_t f : order)
+    {
+        const uint32_t n = in.face_sizes[f], r = uint32_t(rng() % n);
+        out.face_sizes.push_back(n);
+        for (uint32_t k = 0; k < n; ++k)
+            out.indices.push_back(perm[in.indices[first[f] + (k + r) % n]]);
+    }
+    return out;
 }
 
 // Files of ../shared/models/<folder>/, sorted; empty (with a warning) if the folder is absent.

@@ -76,38 +76,51 @@ struct Adjacency
     }
 };
 
-// Breadth-first levels from `source` into `level` (all invalid_index on entry); returns whether
-// an edge joins two equal levels.
-bool bfs(const Adjacency& adj, uint32_t source, std::vector<uint32_t>& level, std::vector<uint32_t>& queue)
+// A breadth-first search from `source`, in `queue` (V entries) level after level; the visited
+// mark is a bitmap, and `level`, where given, receives each reached vertex's level. Returns the
+// position in the queue where the last level starts; `reached` receives its end.
+//
+// Why a bitmap: on a large mesh the search runs far from memory order and every vertex misses
+// the cache. The prefetches below cover the dependent chain start[v] -> nbr[start[v]], and what
+// was left was the level array's line for each neighbour. A bitmap is 1/32 of that array (2 MB
+// at 16 M vertices), so it mostly stays in the caches, and levels are only written, never read.
+// Measured, thread CPU time of band_field, best of interleaved runs in one process: 1000 x 1000
+// torus 25.4 -> 21.9 ms, 4000 x 4000 torus 1060 -> 928 ms, gargoyle at level 5 (4.2 M vertices)
+// 207 -> 177 ms, bob at level 5 245 -> 213 ms.
+size_t bfs(const Adjacency& adj, uint32_t source, std::vector<uint64_t>& seen, uint32_t* level,
+           std::vector<uint32_t>& queue, size_t& reached)
 {
     const uint32_t* start = adj.start.data();
     const uint32_t* nbr = adj.nbr.data();
-    uint32_t* lv = level.data();
+    seen.assign((adj.start.size() - 1 + 63) / 64, 0);
+    uint64_t* mark = seen.data();
     uint32_t* q = queue.data();
-    size_t tail = 0;
-    lv[source] = 0;
+    size_t tail = 0, level_end = 1, last_level = 0;
+    uint32_t l = 0;
+    mark[source >> 6] |= uint64_t(1) << (source & 63u);
+    if (level) level[source] = 0;
     q[tail++] = source;
-    bool equal = false;
     for (size_t qi = 0; qi < tail; ++qi)
     {
-        // The queue holds the vertices visited next, and a far-vertex search visits the mesh in
-        // level order, far from memory order: every vertex misses the cache twice in a
-        // dependent chain, start[v] and then nbr[start[v]]. Loading each link a fixed distance
-        // ahead overlaps those misses (measured, thread CPU time per search: 1000 x 1000 torus
-        // 75 -> 33 ms, 4000 x 4000 torus 3.3 -> 1.2 s; a third stage for lv[w] gained nothing).
+        // Loading each link of the chain a fixed distance ahead overlaps the misses (measured,
+        // thread CPU time per search: 1000 x 1000 torus 75 -> 33 ms, 4000 x 4000 torus 3.3 ->
+        // 1.2 s, before the bitmap).
         if (qi + 32 < tail) detail::prefetch(start + q[qi + 32]);
         if (qi + 16 < tail) detail::prefetch(nbr + start[q[qi + 16]]);
-        const uint32_t v = q[qi], l = lv[v];
+        if (qi == level_end) last_level = level_end, level_end = tail, ++l; // level l starts
+        const uint32_t v = q[qi];
         for (uint32_t i = start[v], e = start[v + 1]; i < e; ++i)
         {
             const uint32_t w = nbr[i];
-            // All of level l is labelled before any vertex of level l is dequeued, so an edge
-            // inside a level is always seen here.
-            equal |= lv[w] == l;
-            if (lv[w] == invalid_index) lv[w] = l + 1, q[tail++] = w;
+            const uint64_t bit = uint64_t(1) << (w & 63u);
+            if (mark[w >> 6] & bit) continue;
+            mark[w >> 6] |= bit;
+            if (level) level[w] = l + 1;
+            q[tail++] = w;
         }
     }
-    return equal;
+    reached = tail;
+    return last_level;
 }
 
 } // namespace
@@ -125,19 +138,29 @@ BandField band_field(const QuadMesh& mesh, uint32_t source)
     assign_huge(field.phi, nv, invalid_index);
     std::vector<uint32_t> queue;
     resize_huge(queue, nv);
+    std::vector<uint64_t> seen;
+    size_t reached = 0;
     // A source outside the mesh, or one no face references, would leave phi undefined.
     uint32_t far = source < nv && adj.start[source] != adj.start[source + 1] ? source : invalid_index;
     if (far == invalid_index)
     {
-        // The first sweep starts at corner 0; the second at the lowest-numbered vertex of its
-        // last level.
-        bfs(adj, mesh.corners[0], field.phi, queue);
-        far = mesh.corners[0];
-        for (uint32_t v = 0; v < nv; ++v)
-            if (field.phi[v] != invalid_index && field.phi[v] > field.phi[far]) far = v;
-        std::fill(field.phi.begin(), field.phi.end(), invalid_index);
+        // The first sweep starts at corner 0 and needs no levels; the second starts at the
+        // lowest-numbered vertex of its last level.
+        const size_t last = bfs(adj, mesh.corners[0], seen, nullptr, queue, reached);
+        far = *std::min_element(queue.begin() + std::ptrdiff_t(last), queue.begin() + std::ptrdiff_t(reached));
     }
-    field.two_colourable = !bfs(adj, far, field.phi, queue);
+    bfs(adj, far, seen, field.phi.data(), queue, reached);
+    // A level field is a 2-colouring by parity exactly when no edge joins two equal levels, and
+    // every edge is a side of a face: one pass in face order, where phi's reads are local.
+    const uint32_t* phi = field.phi.data();
+    const uint32_t* c = mesh.corners.data();
+    bool equal = false;
+    for (size_t h = 0, n = mesh.corners.size(); h < n; h += 4)
+    {
+        const uint32_t p0 = phi[c[h]], p1 = phi[c[h + 1]], p2 = phi[c[h + 2]], p3 = phi[c[h + 3]];
+        equal |= p0 != invalid_index && ((p0 == p1) | (p1 == p2) | (p2 == p3) | (p3 == p0));
+    }
+    field.two_colourable = !equal;
     uint32_t first_used = invalid_index;
     for (uint32_t v = 0; v < nv; ++v)
         if (field.phi[v] != invalid_index)
