@@ -195,7 +195,7 @@ TEST_CASE("cli scale: a small run writes rows that add up, a median process and 
     // lies within its processes' spread, and the linearity table is written.
     TempDir dir;
     const std::string out = (dir / "scale.md").string();
-    const Run r = run_cli("scale --max-faces 10000 --reps 3 --out '" + out + "'", dir);
+    const Run r = run_cli("scale --max-faces 10000 --reps 3 --min-warm-ms 30 --out '" + out + "'", dir);
     REQUIRE(r.code == 0);
     const nlohmann::json rows = nlohmann::json::parse(slurp(dir / "scale.json"));
     REQUIRE(rows.size() == 2); // the 100 x 100 torus, random and default
@@ -208,6 +208,10 @@ TEST_CASE("cli scale: a small run writes rows that add up, a median process and 
                            row["strip_ms"].get<double>();
         CHECK(row["ns_per_triangle"].get<double>() == Approx(sum * 1e6 / (2 * faces)));
         CHECK(row["processes"].get<unsigned>() == 7);
+        // More warm repetitions than the reps - 1 asked for: on a mesh this small they go on
+        // until they add up to 30 ms (the 10k-face pipeline takes under 10 ms a repetition even
+        // under the sanitizers).
+        CHECK(row["warm_repetitions"].get<unsigned>() > 2);
         CHECK(row["ns_per_triangle_fastest_process"].get<double>() <= row["ns_per_triangle"].get<double>());
         CHECK(row["ns_per_triangle"].get<double>() <= row["ns_per_triangle_slowest_process"].get<double>());
         CHECK(row["core_peak_bytes_per_face"].get<double>() > 0);

@@ -13,6 +13,12 @@
 // would pay page faults that small ones do not, which measures the allocator, not linearity.
 // The first repetition ("cold", every page new) is reported beside the warm median.
 //
+// Warm repetitions continue until they add up to min_warm_ms, so that a small mesh is timed in
+// its steady state too. Four of them were not enough: on the 100 x 100 torus a process's
+// repetitions 2 to 5 ran at 21.8-29.7 ns per triangle (paper's split) and its repetitions from
+// the 100th on at 16.2-24.7 (measured 2026-12-18, four processes of 1000 repetitions), so the
+// smallest mesh, the denominator of the linearity ratio, came out up to 1.4x too slow.
+//
 // A small mesh is timed in several processes and the median process is reported: on a shared
 // virtual machine the same 10k-face run comes out at two distinct speeds from one process to
 // the next (measured: 0.8 or 1.4 ms for its connectivity, about half the processes each, with
@@ -45,7 +51,9 @@ struct ScaleOptions
     std::string out = "docs/scale.md";
     std::string models = "../shared/models/closed_quad";
     uint64_t max_faces = 17'000'000;
-    unsigned reps = 5;
+    unsigned reps = 5;          // at least this many repetitions, the first cold
+    double min_warm_ms = 200;   // and warm ones until they add up to this much thread CPU time
+    unsigned max_reps = 5000;   // (a bound on the small meshes' repetitions)
     unsigned small_processes = 7; // processes per row below large_faces
     unsigned large_processes = 3; // processes per row from large_faces up
     uint64_t large_faces = 1'000'000;
@@ -58,6 +66,7 @@ struct Row
     uint64_t faces = 0;
     double connectivity_ms = 0, split_ms = 0, strip_ms = 0; // warm: median of repetitions 2..n
     double cold_ms = 0;                                     // all three stages, first repetition
+    unsigned warm_reps = 0;                                 // repetitions the warm medians are of
     double core_peak_bytes_per_face = 0; // peak RSS over the input face list, per face
     double input_bytes_per_face = 0;     // the face list itself (16 bytes a quad)
     unsigned processes = 1;              // processes the row is the median of
@@ -84,7 +93,7 @@ double median(std::vector<double> v)
 }
 
 // Runs in the child: everything after the face list is built.
-Row measure(const std::string& name, const PolyMesh& mesh, const std::string& strategy, unsigned reps)
+Row measure(const std::string& name, const PolyMesh& mesh, const std::string& strategy, const ScaleOptions& o)
 {
     Row r;
     r.mesh = name;
@@ -99,7 +108,9 @@ Row measure(const std::string& name, const PolyMesh& mesh, const std::string& st
         ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
         return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
     };
-    for (unsigned rep = 0; rep < reps; ++rep)
+    double warm_ms = 0;
+    const unsigned reps = o.reps;
+    for (unsigned rep = 0; rep < reps || (reps > 1 && warm_ms < o.min_warm_ms && rep < o.max_reps); ++rep)
     {
         std::vector<uint32_t> quads = mesh.indices; // the core takes its own copy by move
         const double t0 = cpu_ms();
@@ -122,9 +133,11 @@ Row measure(const std::string& name, const PolyMesh& mesh, const std::string& st
         conn.push_back(t1 - t0);
         split.push_back(t2 - t1);
         strip.push_back(t3 - t2);
+        warm_ms += t3 - t0;
     }
     rusage u{};
     ::getrusage(RUSAGE_SELF, &u);
+    r.warm_reps = unsigned(conn.size());
     r.connectivity_ms = median(conn);
     r.split_ms = median(split);
     r.strip_ms = median(strip);
@@ -168,12 +181,13 @@ bool run_child(const std::string& spec, const std::string& strategy, const Scale
         try
         {
             const PolyMesh mesh = build_mesh(spec, o.models);
-            const Row r = measure(spec, mesh, strategy, o.reps);
+            const Row r = measure(spec, mesh, strategy, o);
             const nlohmann::json j = {{"faces", r.faces},
                                       {"connectivity_ms", r.connectivity_ms},
                                       {"split_ms", r.split_ms},
                                       {"strip_ms", r.strip_ms},
                                       {"cold_ms", r.cold_ms},
+                                      {"warm_repetitions", r.warm_reps},
                                       {"core_peak_bytes_per_face", r.core_peak_bytes_per_face},
                                       {"input_bytes_per_face", r.input_bytes_per_face}};
             const std::string text = j.dump();
@@ -204,6 +218,7 @@ bool run_child(const std::string& spec, const std::string& strategy, const Scale
     row.split_ms = j["split_ms"];
     row.strip_ms = j["strip_ms"];
     row.cold_ms = j["cold_ms"];
+    row.warm_reps = j["warm_repetitions"];
     row.core_peak_bytes_per_face = j["core_peak_bytes_per_face"];
     row.input_bytes_per_face = j["input_bytes_per_face"];
     return true;
@@ -271,12 +286,13 @@ int run_scale(const ScaleOptions& o)
     std::string md = "# Scale: time per triangle and memory per face\n\nGenerated by `hamstrip scale`; do not "
                      "edit by hand. Release build, one thread, date " +
                      std::string(date) + ", thread CPU time, " + std::to_string(o.reps) +
-                     " repetitions. Each row runs in processes of its own; *core peak* is the peak resident "
+                     " repetitions or more. Each row runs in processes of its own; *core peak* is the peak resident "
                      "memory of connectivity + strategy + split + strip over the resident memory with the "
                      "face list already built, divided by the number of faces. Times are from face list to "
                      "strip; ns per triangle = (connectivity + split + strip) / 2F. The stage times and *warm* "
-                     "are the median of repetitions 2 to " + std::to_string(o.reps) +
-                     ", on memory the process already owns (malloc keeps what it frees); *cold* is the first "
+                     "are the median of the repetitions after the first (at least " + std::to_string(o.reps - 1) +
+                     ", and on small meshes as many as add up to " + std::to_string(int(o.min_warm_ms)) +
+                     " ms, so that they too are timed in their steady state), on memory the process already owns (malloc keeps what it frees); *cold* is the first "
                      "repetition, where every page is new to the process. Each row is the median of " +
                      std::to_string(o.small_processes) + " processes below " + std::to_string(o.large_faces) +
                      " faces and of " + std::to_string(o.large_processes) +
@@ -309,6 +325,7 @@ int run_scale(const ScaleOptions& o)
                      {"ns_per_triangle_cold", cold_ns},
                      {"core_peak_bytes_per_face", r.core_peak_bytes_per_face},
                      {"processes", r.processes},
+                     {"warm_repetitions", r.warm_reps},
                      {"ns_per_triangle_fastest_process", r.warm_ns_min},
                      {"ns_per_triangle_slowest_process", r.warm_ns_max}});
     }
@@ -319,14 +336,16 @@ int run_scale(const ScaleOptions& o)
     md += "\n## Linearity (target: within 1.5x from 10k to 16M faces) and memory (target: <= 200 bytes per face)\n\n"
           "Over the tori. *Slowest size* is the largest warm ns per triangle of any size over the smallest "
           "size's; *process spread* is the warm ratio with the fastest and with the slowest processes of "
-          "the two sizes against each other.\n\n"
+          "the two sizes against each other. The smallest torus's whole pipeline (about 1.5 MB) runs from "
+          "the processor's caches and the 1M-face one's (about 110 MB) from memory, so *largest / 1M* "
+          "gives the growth once a mesh is out of the caches.\n\n"
           "| strategy | ns/tri at smallest (warm / cold) | ns/tri at largest torus (warm / cold) | ratio warm | "
           "ratio cold | slowest size / smallest (warm) | process spread of the warm ratio | "
-          "max core peak bytes/face |\n|---|---|---|---|---|---|---|---|\n";
+          "largest / 1M faces (warm) | max core peak bytes/face |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const std::string strategy : {"random", "default"})
     {
         double small[2] = {0, 0}, large[2] = {0, 0}, peak = 0, slowest = 0;
-        const Row *rs = nullptr, *rl = nullptr;
+        const Row *rs = nullptr, *rl = nullptr, *rm = nullptr;
         for (const Row& r : rows)
         {
             if (r.strategy != strategy) continue;
@@ -334,17 +353,21 @@ int run_scale(const ScaleOptions& o)
             peak = std::max(peak, r.core_peak_bytes_per_face);
             if (r.mesh.rfind("torus", 0) != 0) continue;
             slowest = std::max(slowest, ns[0]);
+            if (r.faces == 1'000'000) rm = &r;
             if (!rs || r.faces < rs->faces) rs = &r, small[0] = ns[0], small[1] = ns[1];
             if (!rl || r.faces > rl->faces) rl = &r, large[0] = ns[0], large[1] = ns[1];
         }
         if (!rs) continue;
         auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
-        char line[320];
+        char from_1m[32] = "-";
+        if (rm && rl->faces > rm->faces)
+            std::snprintf(from_1m, sizeof from_1m, "%.2f", ratio(large[0], warm_ns_per_triangle(*rm)));
+        char line[360];
         std::snprintf(line, sizeof line,
-                      "| %s | %.1f / %.1f | %.1f / %.1f | %.2f | %.2f | %.2f | %.2f - %.2f | %.0f |\n",
+                      "| %s | %.1f / %.1f | %.1f / %.1f | %.2f | %.2f | %.2f | %.2f - %.2f | %s | %.0f |\n",
                       strategy.c_str(), small[0], small[1], large[0], large[1], ratio(large[0], small[0]),
                       ratio(large[1], small[1]), ratio(slowest, small[0]), ratio(rl->warm_ns_min, rs->warm_ns_max),
-                      ratio(rl->warm_ns_max, rs->warm_ns_min), peak);
+                      ratio(rl->warm_ns_max, rs->warm_ns_min), from_1m, peak);
         md += line;
     }
     write_output(o.out, md, "");
@@ -366,7 +389,12 @@ void register_scale(CLI::App& app)
     c->add_option("--out", o->out, "Markdown report (a .json is written beside it)")->capture_default_str();
     c->add_option("--models", o->models, "folder of the real models to subdivide")->capture_default_str();
     c->add_option("--max-faces", o->max_faces, "skip meshes larger than this")->capture_default_str();
-    c->add_option("--reps", o->reps, "repetitions per mesh: the first is reported as cold, the median of the others as warm")->capture_default_str();
+    c->add_option("--reps", o->reps,
+                  "repetitions per mesh, at least: the first is reported as cold, the median of the others as warm")
+        ->capture_default_str();
+    c->add_option("--min-warm-ms", o->min_warm_ms,
+                  "warm repetitions continue until they add up to this much thread CPU time (small meshes)")
+        ->capture_default_str();
     commands().push_back({.app = c, .run = [o] { return run_scale(*o); }, .keeps_freed_memory = false});
 }
 
