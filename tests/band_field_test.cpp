@@ -1,7 +1,8 @@
 // The band strategies' level field (lib/src/strategy_bands.cpp), checked from the inside: its
-// searches run on per-vertex records with an overflow list for high valences and on a ranked copy
-// of the adjacency, so every level is compared with the public vertex_levels, an independent
-// search over the corner star, on meshes with valences from 2 to 48 and scrambled numberings.
+// sweeps run on a vertex adjacency of their own with a bitmap as the visited mark, take the far
+// vertex from the first sweep's queue and the 2-colouring from a pass over the faces, so every
+// level is compared with the public vertex_levels, an independent search over the corner star,
+// on meshes with valences from 2 to 48, scrambled numberings and unreferenced vertices.
 #include "test_support.h"
 
 #include "strategy_bands.h"
@@ -74,10 +75,13 @@ void check_field(const QuadMesh& mesh, uint32_t source)
 
 TEST_CASE("band_field: levels equal an independent search, at every valence and numbering", "[strategies]")
 {
-    std::vector<std::pair<std::string, PolyMesh>> meshes = {
-        {"torus 5x7", make_torus(5, 7)},   {"torus 40x3", make_torus(40, 3)}, {"klein 6x5", make_klein(6, 5)},
-        {"cube 0", make_cube(0)},          {"cube 3", make_cube(3)},          {"genus 3", make_genus(3, 2)},
-        {"prism 3", refine_catmull_clark(prism(3))}};
+    std::vector<std::pair<std::string, PolyMesh>> meshes = {{"torus 5x7", make_torus(5, 7)},
+                                                            {"torus 40x3", make_torus(40, 3)},
+                                                            {"klein 6x5", make_klein(6, 5)},
+                                                            {"cube 0", make_cube(0)},
+                                                            {"cube 3", make_cube(3)},
+                                                            {"genus 3", make_genus(3, 2)},
+                                                            {"prism 3", refine_catmull_clark(prism(3))}};
     for (uint32_t n : {5u, 6u, 7u, 8u, 12u, 48u})
         meshes.emplace_back("refined prism " + std::to_string(n), refine_catmull_clark(prism(n)));
     std::mt19937_64 rng(20261218);

@@ -147,7 +147,8 @@ BandField band_field(const QuadMesh& mesh, uint32_t source)
         // The first sweep starts at corner 0 and needs no levels; the second starts at the
         // lowest-numbered vertex of its last level.
         const size_t last = bfs(adj, mesh.corners[0], seen, nullptr, queue, reached);
-        far = *std::min_element(queue.begin() + std::ptrdiff_t(last), queue.begin() + std::ptrdiff_t(reached));
+        far =
+            *std::min_element(queue.begin() + std::ptrdiff_t(last), queue.begin() + std::ptrdiff_t(reached));
     }
     bfs(adj, far, seen, field.phi.data(), queue, reached);
     // A level field is a 2-colouring by parity exactly when no edge joins two equal levels, and
