@@ -43,18 +43,9 @@ void check_field(const QuadMesh& mesh, uint32_t source)
 {
     const detail::BandField field = detail::band_field(mesh, source);
     const bool referenced = std::find(mesh.corners.begin(), mesh.corners.end(), source) != mesh.corners.end();
-    std::vector<uint32_t> expected;
-    if (referenced)
-        expected = vertex_levels(mesh, source);
-    else
-    {
-        // The double sweep: from the lowest-numbered vertex of the last level seen from corner 0.
-        const std::vector<uint32_t> from0 = vertex_levels(mesh, mesh.corners[0]);
-        uint32_t far = mesh.corners[0];
-        for (uint32_t v = 0; v < mesh.num_vertices; ++v)
-            if (from0[v] != invalid_index && from0[v] > from0[far]) far = v;
-        expected = vertex_levels(mesh, far);
-    }
+    // Otherwise the double sweep.
+    const std::vector<uint32_t> expected =
+        vertex_levels(mesh, referenced ? source : test::double_sweep_far(mesh));
     REQUIRE(field.phi.size() == expected.size());
     CHECK(field.phi == expected);
     CHECK(field.two_colourable == !two_coloring(mesh).empty());

@@ -182,10 +182,7 @@ TEST_CASE("band_diagonals: an explicit field source", "[strategies]")
     const QuadMesh mesh = test::quad_mesh(make_genus(3, 2));
     // The default source is the double sweep's far vertex: the lowest-numbered vertex of the last
     // level of a search from corner 0. Naming it gives the same layout.
-    const std::vector<uint32_t> level = vertex_levels(mesh, mesh.corners[0]);
-    uint32_t far = mesh.corners[0];
-    for (uint32_t v = 0; v < level.size(); ++v)
-        if (level[v] != invalid_index && level[v] > level[far]) far = v;
+    const uint32_t far = test::double_sweep_far(mesh);
     const DiagonalChoice by_default = band_diagonals(mesh, {13});
     CHECK(band_diagonals(mesh, {13, far}).bits == by_default.bits);
     // A source outside the mesh falls back to the double sweep.

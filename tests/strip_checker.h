@@ -74,7 +74,7 @@ inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstri
     const size_t nf = quads.size() / 4, nt = 2 * nf;
     std::map<Pair, std::vector<size_t>> sides;                 // original edge (sorted pair) -> its faces
     std::map<Pair, int> directed;                              // for the orientation test
-    std::map<Tri, std::vector<std::pair<size_t, int>>> halves; // sorted triangle -> (face, diagonal)
+    std::map<Tri, std::vector<size_t>> halves; // sorted triangle -> the faces it is half of
     for (size_t f = 0; f < nf; ++f)
     {
         const uint32_t* q = quads.data() + 4 * f;
@@ -84,10 +84,10 @@ inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstri
             sides[{std::min(u, v), std::max(u, v)}].push_back(f);
             ++directed[{u, v}];
         }
-        halves[sorted({q[0], q[1], q[2]})].push_back({f, 0});
-        halves[sorted({q[2], q[3], q[0]})].push_back({f, 0});
-        halves[sorted({q[1], q[2], q[3]})].push_back({f, 1});
-        halves[sorted({q[3], q[0], q[1]})].push_back({f, 1});
+        halves[sorted({q[0], q[1], q[2]})].push_back(f);
+        halves[sorted({q[2], q[3], q[0]})].push_back(f);
+        halves[sorted({q[1], q[2], q[3]})].push_back(f);
+        halves[sorted({q[3], q[0], q[1]})].push_back(f);
     }
     bool oriented = true;
     for (auto& [e, n] : directed)
@@ -158,7 +158,7 @@ inline std::string check_strip(const std::vector<uint32_t>& quads, const hamstri
     // Every quad the first triangle fits is tried; the first one's problem is reported.
     std::string problem;
     bool assigned = false;
-    for (const auto& [f0, diagonal] : halves.at(sorted(listed[0])))
+    for (const size_t f0 : halves.at(sorted(listed[0])))
     {
         std::string e = assign(f0);
         if (e.empty()) { assigned = true; break; }

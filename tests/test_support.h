@@ -6,6 +6,7 @@
 
 #include <hamstrip/hamstrip.h>
 #include <hamstrip/shapes.h>
+#include <hamstrip/strategies.h>
 
 #include <catch2/catch.hpp>
 
@@ -62,6 +63,17 @@ inline hamstrip::PolyMesh scrambled(const hamstrip::PolyMesh& in, std::mt19937_6
             out.indices.push_back(perm[in.indices[first[f] + (k + r) % n]]);
     }
     return out;
+}
+
+// The band strategies' default source, recomputed by the public search: the lowest-numbered
+// vertex of the last level seen from corner 0 (the double sweep's far vertex).
+inline uint32_t double_sweep_far(const hamstrip::QuadMesh& mesh)
+{
+    const std::vector<uint32_t> from0 = hamstrip::vertex_levels(mesh, mesh.corners[0]);
+    uint32_t far = mesh.corners[0];
+    for (uint32_t v = 0; v < mesh.num_vertices; ++v)
+        if (from0[v] != hamstrip::invalid_index && from0[v] > from0[far]) far = v;
+    return far;
 }
 
 // Files of ../shared/models/<folder>/, sorted; empty (with a warning) if the folder is absent.
