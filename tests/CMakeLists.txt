@@ -13,8 +13,8 @@ if(HAMSTRIP_SANITIZE)
 else()
   set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-O1")
 endif()
-target_link_libraries(hamstrip_tests PRIVATE hamstrip::core hamstrip::subdiv hamstrip_io Catch2::Catch2 meshoptimizer::meshoptimizer)
-# band_field_test checks an internal piece of the core (lib/src/strategy_bands.h) directly.
+target_link_libraries(hamstrip_tests PRIVATE hamstrip::core hamstrip::shapes hamstrip::subdiv hamstrip_io Catch2::Catch2 meshoptimizer::meshoptimizer)
+# band_field_test checks an internal piece of the core (lib/src/strategies/strategy_bands.h) directly.
 target_include_directories(hamstrip_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_compile_definitions(hamstrip_tests PRIVATE
   HAMSTRIP_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models"

@@ -5,7 +5,7 @@
 // on meshes with valences from 2 to 48, scrambled numberings and unreferenced vertices.
 #include "test_support.h"
 
-#include "strategy_bands.h"
+#include "strategies/strategy_bands.h"
 
 #include <hamstrip/strategies.h>
 

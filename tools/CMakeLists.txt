@@ -17,7 +17,7 @@ add_subdirectory(render)
 file(GLOB HAMSTRIP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(hamstrip ${HAMSTRIP_CLI_SOURCES})
-target_link_libraries(hamstrip PRIVATE hamstrip_io hamstrip::core hamstrip::subdiv CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hamstrip PRIVATE hamstrip_io hamstrip::core hamstrip::shapes hamstrip::subdiv CLI11::CLI11 nlohmann_json::nlohmann_json)
 hamstrip_warnings(hamstrip)
 # `hamstrip bench` runs the peers in-process: meshoptimizer and OpenMesh's StripifierT.
 find_package(meshoptimizer REQUIRED)

@@ -1,23 +1,14 @@
 // hamstrip shape generators: closed quad meshes with sensible positions, for tests, the CLI's
-// `gen` command and the benchmark. Flat arrays only, like the rest of the core.
+// `gen` command and the benchmark. Flat arrays only, like the rest of the core, but not part of
+// it: the definitions are in the hamstrip::shapes target (lib/shapes/), which is not installed.
 #pragma once
 
+#include <hamstrip/poly_mesh.h>
+
 #include <cstdint>
-#include <vector>
 
 namespace hamstrip
 {
-
-// A polygon mesh as flat arrays: positions (3 per vertex), face sizes, concatenated indices.
-struct PolyMesh
-{
-    std::vector<double> positions;    // 3V
-    std::vector<uint32_t> face_sizes; // F
-    std::vector<uint32_t> indices;    // sum of face_sizes
-
-    uint32_t num_vertices() const { return uint32_t(positions.size() / 3); }
-    uint32_t num_faces() const { return uint32_t(face_sizes.size()); }
-};
 
 // n x m torus grid (n around the tube's axis, m around the tube). n, m >= 3.
 // 2-colourable iff n and m are both even.

@@ -27,7 +27,7 @@
 // had set.
 #pragma once
 
-#include <hamstrip/shapes.h>
+#include <hamstrip/poly_mesh.h>
 
 #include <cstdint>
 #include <string>

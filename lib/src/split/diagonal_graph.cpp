@@ -1,9 +1,9 @@
 // The diagonal graph of a quad mesh (paper, sec. 6): components of the chosen diagonals D,
 // spanning forests with at most one diagonal per face (figure 10), the set S they leave out,
 // and the 2-colourable construction of sec. 6.3 that needs no flip at all.
-#include "diagonal_graph.h"
+#include "split/diagonal_graph.h"
 #include "hamstrip/strategies.h"
-#include "union_find.h"
+#include "split/union_find.h"
 
 #include <algorithm>
 #include <cassert>

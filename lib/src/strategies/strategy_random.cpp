@@ -1,6 +1,6 @@
 // Random diagonal choice (paper, sec. 7.1): one pseudo-random bit per face.
 #include "hamstrip/hamstrip.h"
-#include "huge_pages.h"
+#include "support/huge_pages.h"
 
 namespace hamstrip
 {

@@ -5,7 +5,7 @@
 // and down a tooth, so the useful width grows with K; which width is best on a given mesh
 // depends on how far its level sets stay regular, hence the measurement rather than a formula.
 #include "hamstrip/strategies.h"
-#include "strategy_bands.h"
+#include "strategies/strategy_bands.h"
 
 #include <algorithm>
 

@@ -13,7 +13,7 @@
 // first problem in their documented order; so there is one place that words each diagnostic.
 #pragma once
 
-#include "union_find.h"
+#include "split/union_find.h"
 
 #include <cstdint>
 #include <span>

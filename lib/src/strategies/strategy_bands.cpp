@@ -16,9 +16,9 @@
 // The keyed spanning forest (figure 10) takes them in that order. On a 2-colourable mesh the
 // red tree is built first and the split has zero flips (sec. 6.3); otherwise the forest is one
 // tree and JoinCycles runs over the faces it leaves out, S, in level order.
-#include "strategy_bands.h"
-#include "huge_pages.h"
-#include "prefetch.h"
+#include "strategies/strategy_bands.h"
+#include "support/huge_pages.h"
+#include "support/prefetch.h"
 
 #include <algorithm>
 

@@ -5,9 +5,9 @@
 // in a face, and never checks again. Orientation is not required (paper, sec. 2.2): twins may
 // run in the same direction, as on a Klein bottle.
 #include "hamstrip/hamstrip.h"
-#include "huge_pages.h"
-#include "quad_edge_match.h"
-#include "union_find.h"
+#include "mesh/quad_edge_match.h"
+#include "split/union_find.h"
+#include "support/huge_pages.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,7 +1,7 @@
 // Topological facts about a validated quad mesh: orientation, Euler characteristic, genus and
 // 2-colourability of the vertex graph (paper, sec. 6.2, figure 9).
 #include "hamstrip/hamstrip.h"
-#include "parity_union_find.h"
+#include "mesh/parity_union_find.h"
 
 #include <algorithm>
 

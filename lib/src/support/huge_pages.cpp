@@ -1,5 +1,5 @@
 // advise_huge_pages (huge_pages.h): madvise(MADV_HUGEPAGE) on Linux, nothing elsewhere.
-#include "huge_pages.h"
+#include "support/huge_pages.h"
 
 #include <cstdint>
 

@@ -6,7 +6,7 @@
 // teeth and fewer turns, but a small cache forgets a long column. So: the widest band layout
 // whose ACMR at 16 stays within short_acmr16_limit.
 #include "hamstrip/strategies.h"
-#include "strategy_bands.h"
+#include "strategies/strategy_bands.h"
 
 namespace hamstrip
 {

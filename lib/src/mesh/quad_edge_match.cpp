@@ -1,5 +1,5 @@
 // One-pass twin matching for all-quad index arrays (see quad_edge_match.h for why).
-#include "quad_edge_match.h"
+#include "mesh/quad_edge_match.h"
 
 #include <algorithm>
 

@@ -38,8 +38,8 @@
 // width is kept without a simulation.
 #include "hamstrip/strategies.h"
 #include "hamstrip/subdivision.h"
-#include "subdivision_detail.h"
-#include "union_find.h"
+#include "levels/subdivision_detail.h"
+#include "split/union_find.h"
 
 #include <algorithm>
 #include <cassert>

@@ -7,9 +7,9 @@
 // of the coarse triangle's marching edges. Flipping only non-inherited children therefore ends
 // with exactly one U-turn, and a strip with one U-turn runs once round the coarse strip on one
 // strand and back on the other: every coarse triangle is passed twice, about T/2 apart.
-#include "hamstrip/subdivision.h"
 #include "hamstrip/strategies.h"
-#include "subdivision_detail.h"
+#include "hamstrip/subdivision.h"
+#include "levels/subdivision_detail.h"
 
 #include <algorithm>
 #include <cassert>

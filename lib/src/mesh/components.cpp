@@ -1,7 +1,7 @@
 // Connected components of a polygon list through shared edges, for the `--components each`
 // policy: a mesh of several closed pieces gets one strip per piece instead of an error.
 #include "hamstrip/hamstrip.h"
-#include "union_find.h"
+#include "split/union_find.h"
 
 #include <algorithm>
 

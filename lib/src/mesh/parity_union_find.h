@@ -6,7 +6,7 @@
 // whole surface and miss the cache at almost every step on a large mesh.
 #pragma once
 
-#include "huge_pages.h"
+#include "support/huge_pages.h"
 
 #include <cstdint>
 #include <utility>

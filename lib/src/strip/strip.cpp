@@ -5,8 +5,8 @@
 // The walk follows the Eulerian circuit of the dual graph that the bits define (paper, sec. 4-5):
 // a triangle is entered across one of its two original edges and left across the other.
 #include "hamstrip/hamstrip.h"
-#include "huge_pages.h"
-#include "prefetch.h"
+#include "support/huge_pages.h"
+#include "support/prefetch.h"
 
 #include <algorithm>
 #include <cassert>

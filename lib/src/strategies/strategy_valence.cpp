@@ -6,7 +6,7 @@
 // forest, so only diagonals that keep D a forest are allowed; faces where both diagonals would
 // close a cycle are exactly the faces figure 10 leaves out, and they become the flip set S.
 #include "hamstrip/strategies.h"
-#include "union_find.h"
+#include "split/union_find.h"
 
 namespace hamstrip
 {

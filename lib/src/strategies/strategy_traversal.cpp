@@ -2,7 +2,7 @@
 // traversal of faces in spiraling fashion ... and in random order, i.e. in the order the faces
 // appear in the input file").
 #include "hamstrip/strategies.h"
-#include "vertex_star.h"
+#include "strategies/vertex_star.h"
 
 #include <cassert>
 

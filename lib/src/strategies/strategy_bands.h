@@ -3,8 +3,8 @@
 // candidate layouts are scored without building a Strip.
 #pragma once
 
-#include "diagonal_graph.h"
 #include "hamstrip/strategies.h"
+#include "split/diagonal_graph.h"
 
 #include <cstdint>
 #include <span>

@@ -7,7 +7,7 @@
 // reached first. As for valence, a diagonal is taken only while D stays a forest, and faces
 // where both diagonals would close a cycle form the flip set S.
 #include "hamstrip/strategies.h"
-#include "union_find.h"
+#include "split/union_find.h"
 
 namespace hamstrip
 {

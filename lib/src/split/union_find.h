@@ -6,7 +6,7 @@
 //     partitions mesh edges into triangle cycles and then joins the cycles.
 #pragma once
 
-#include "huge_pages.h"
+#include "support/huge_pages.h"
 
 #include <cstdint>
 #include <numeric>

@@ -5,7 +5,7 @@
 // union-find over edges holds the cycle partition without ever listing a cycle. A face whose
 // two triangles lie in different cycles joins them when its diagonal is flipped (figure 3).
 #include "hamstrip/hamstrip.h"
-#include "union_find.h"
+#include "split/union_find.h"
 
 #include <cassert>
 
