@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
+
 using namespace clitest;
 namespace fs = std::filesystem;
 
@@ -219,4 +221,55 @@ TEST_CASE("cli scale: a small run writes rows that add up, a median process and 
     const std::string md = slurp(out);
     CHECK(md.find("## Linearity") != std::string::npos);
     CHECK(md.find("| default |") != std::string::npos);
+}
+
+TEST_CASE("cli bench and scale: the report goes to stdout and docs/ is left as it was", "[cli]")
+{
+    // Issue 22: a measurement never rewrites the published pages unless --out names them. Both
+    // commands run with the working directory in a scratch copy of the repository's docs/ (their
+    // old defaults, docs/results.md and docs/scale.md, were relative to it), on inputs small
+    // enough for a few seconds: one small torus for the benchmark (its fixed throughput run on
+    // the 1000 x 1000 torus is about 2 s in Release), the 10k-face torus for scale.
+    TempDir dir;
+    const fs::path docs = dir / "docs";
+    fs::copy(fs::path(HAMSTRIP_SOURCE_DIR) / "docs", docs, fs::copy_options::recursive);
+    auto snapshot = [&]
+    {
+        std::map<std::string, std::string> files;
+        for (const auto& e : fs::recursive_directory_iterator(docs))
+            if (e.is_regular_file()) files[fs::relative(e.path(), docs).string()] = slurp(e.path());
+        return files;
+    };
+    const std::map<std::string, std::string> before = snapshot();
+    REQUIRE(before.count("results.md") == 1);
+    REQUIRE(before.count("scale.md") == 1);
+
+    // The working directory is the process's: put it back even when a REQUIRE fails.
+    struct WorkingDirectory
+    {
+        fs::path saved = fs::current_path();
+        explicit WorkingDirectory(const fs::path& p) { fs::current_path(p); }
+        ~WorkingDirectory() { fs::current_path(saved); }
+    } in_copy(dir.path);
+
+    const Run bench = run_cli("bench --quick torus:20:20", dir);
+    REQUIRE(bench.code == 0);
+    const std::string first_line = bench.out.substr(0, bench.out.find('\n'));
+    CHECK(first_line.find("quick") != std::string::npos);
+    CHECK(bench.out.find("## Targets") != std::string::npos);
+    CHECK(bench.out.find("### torus:20:20") != std::string::npos); // the whole report, per-mesh tables too
+
+    const Run scale = run_cli("scale --max-faces 10000 --reps 2 --min-warm-ms 5", dir);
+    REQUIRE(scale.code == 0);
+    CHECK(scale.out.rfind("# Scale", 0) == 0);
+    CHECK(scale.out.find("| torus:100:100 | default |") != std::string::npos);
+    const Run scale_json = run_cli("scale --max-faces 10000 --reps 2 --min-warm-ms 5 --json", dir);
+    REQUIRE(scale_json.code == 0);
+    CHECK(nlohmann::json::parse(scale_json.out).size() == 2);
+
+    CHECK(snapshot() == before);
+    std::vector<std::string> left; // nothing written beside docs/ either
+    for (const auto& e : fs::directory_iterator(dir.path))
+        if (e.path().filename() != "docs") left.push_back(e.path().filename().string());
+    CHECK(left.empty());
 }

@@ -1,6 +1,8 @@
 // `hamstrip bench`: hamstrip's strategies and the peers (meshoptimizer, OpenMesh) on the same
-// meshes in one process, written as docs/results.md and docs/results.json.
+// meshes in one process, rendered as the report that docs/results.md and docs/results.json hold.
 #pragma once
+
+#include "report.h"
 
 #include <hamstrip/hamstrip.h>
 #include <hamstrip/shapes.h>
@@ -105,13 +107,9 @@ struct BenchConfig
 
 std::vector<std::string> default_meshes(const std::string& models_dir, bool quick);
 
-struct BenchOutput
-{
-    std::string markdown, json;
-};
-
 // Runs everything and renders the report; prints progress on stderr. Throws std::runtime_error
 // naming the mesh on a load failure, std::logic_error on a failed cross-check or invalid strip.
-BenchOutput run_bench(const BenchConfig& config);
+// A quick run's report says so in its first line, so that it is never taken for the published one.
+Report run_bench(const BenchConfig& config);
 
 } // namespace hamstrip::bench

@@ -1,5 +1,6 @@
-// `hamstrip bench`: strategies against meshoptimizer and OpenMesh; writes docs/results.md and
-// the JSON beside it (tools/bench/bench.h).
+// `hamstrip bench`: the command line of the benchmark (tools/bench/bench.h), strategies against
+// meshoptimizer and OpenMesh. The report goes to the terminal; only --out writes it (and the
+// JSON beside it) to files.
 #include "cli_common.h"
 #include "commands.h"
 
@@ -16,7 +17,8 @@ namespace
 struct BenchCliOptions
 {
     bench::BenchConfig config;
-    std::string out = "docs/results.md";
+    std::string out; // empty: the terminal
+    bool json = false;
 };
 
 int run_bench_command(BenchCliOptions o)
@@ -24,13 +26,14 @@ int run_bench_command(BenchCliOptions o)
     if (o.config.models_dir.empty())
     {
         // ../shared/models/closed_quad beside the source tree (this file is tools/cli/).
-        const std::filesystem::path src = std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
+        const std::filesystem::path src =
+            std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
         o.config.models_dir = (src / ".." / "shared" / "models" / "closed_quad").lexically_normal().string();
     }
-    bench::BenchOutput result;
+    bench::Report report;
     try
     {
-        result = bench::run_bench(o.config);
+        report = bench::run_bench(o.config);
     }
     catch (const std::logic_error& e)
     {
@@ -40,12 +43,21 @@ int run_bench_command(BenchCliOptions o)
     {
         throw Error(exit_input, e.what());
     }
-    std::filesystem::path json = o.out;
-    json.replace_extension(".json");
-    write_output(o.out, result.markdown, "");
-    write_output(json.string(), result.json, "");
-    std::printf("%s\n%s and %s written\n", result.markdown.substr(0, result.markdown.find("\n## Per mesh")).c_str(),
-                o.out.c_str(), json.string().c_str());
+    if (o.out.empty())
+    {
+        std::fputs((o.json ? report.json : report.markdown).c_str(), stdout);
+        return exit_ok;
+    }
+    const std::string json = bench::json_beside(o.out);
+    write_output(o.out, report.markdown, "");
+    write_output(json, report.json, "");
+    std::fprintf(stderr, "hamstrip bench: %s and %s written\n", o.out.c_str(), json.c_str());
+    // The files hold the whole report; the terminal gets its summary (everything before the
+    // per-mesh tables), or the JSON.
+    if (o.json)
+        std::fputs(report.json.c_str(), stdout);
+    else
+        std::printf("%s\n", report.markdown.substr(0, report.markdown.find("\n## Per mesh")).c_str());
     return exit_ok;
 }
 
@@ -55,14 +67,23 @@ void register_bench(CLI::App& app)
 {
     auto o = std::make_shared<BenchCliOptions>();
     CLI::App* c = app.add_subcommand("bench", "Benchmark the strategies against meshoptimizer and OpenMesh "
-                                              "(ACMR 16/32/64, strip cost, flips, time)");
-    c->add_option("meshes", o->config.meshes,
-                  "mesh files or generator specs torus:N:M, cube:L, klein:N:M, genus:G:R (default: the standard set)");
-    c->add_option("--reps", o->config.reps, "repetitions per timing")->capture_default_str()->check(CLI::Range(1u, 100u));
-    c->add_option("--out", o->out, "Markdown report; the JSON goes beside it")->capture_default_str();
-    c->add_option("--models", o->config.models_dir, "folder of closed quad OBJ models (default: ../shared/models/closed_quad)");
-    c->add_flag("--quick", o->config.quick, "smaller default set (no 1000x1000 torus, no cube level 7), one repetition");
-    commands().push_back({.app = c, .run = [o] { return run_bench_command(*o); }, .keeps_freed_memory = false});
+                                              "(ACMR 16/32/64, strip cost, flips, time); prints the report");
+    c->add_option(
+        "meshes", o->config.meshes,
+        "mesh files or generator specs torus:N:M, cube:L, klein:N:M, genus:G:R (default: the standard set)");
+    c->add_option("--reps", o->config.reps, "repetitions per timing")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, 100u));
+    c->add_option("--out", o->out,
+                  "write the Markdown report to this file and the JSON beside it (FILE.json)");
+    c->add_flag("--json", o->json, "print the JSON report instead of the Markdown");
+    c->add_option("--models", o->config.models_dir,
+                  "folder of closed quad OBJ models (default: ../shared/models/closed_quad)");
+    c->add_flag("--quick", o->config.quick,
+                "smaller default set (no 1000x1000 torus, no cube level 7), one repetition; writes no file "
+                "without --out");
+    commands().push_back(
+        {.app = c, .run = [o] { return run_bench_command(*o); }, .keeps_freed_memory = false});
 }
 
 } // namespace hamstrip::cli
