@@ -3,11 +3,11 @@
 // of its id, with the depth test on and back faces culled. Identical images, with identical
 // sets of visible ids, show that the strip is exactly the mesh as GL decodes it, windings
 // included: a triangle wound the wrong way would be culled and uncover what lies behind it.
+#include "level_support.h"
 #include "test_support.h"
 
 #include <io/mesh_reader.h>
 #include <render/gl_draw.h>
-#include <render/level_chain.h>
 
 #include <set>
 
@@ -115,20 +115,15 @@ TEST_CASE("gl id image: GL_TRIANGLE_STRIP of the GL strip draws exactly the tria
     size_t levels_checked = 0;
     for (const Case& c : cases)
     {
-        render::ChainOptions co;
-        co.levels = c.levels;
-        co.fine = c.fine;
-        std::vector<render::ChainLevel> chain;
-        const std::string problem = render::build_level_chain(model(c.model), co, chain);
-        INFO(c.model << ": " << problem);
-        REQUIRE(problem.empty());
-        for (const render::ChainLevel& l : chain)
+        INFO(c.model);
+        for (const hamstrip::subdiv::StripLevel& level : test::strip_levels(model(c.model), c.levels, c.fine))
         {
-            INFO(c.model << " level " << l.level << " (" << hamstrip::fine_strategy_name(c.fine) << ")");
-            REQUIRE(hamstrip::analyze_mesh(l.mesh).consistently_oriented);
-            const std::vector<float> pos = as_float(l.positions);
+            INFO(c.model << " level " << level.level << " (" << hamstrip::fine_strategy_name(c.fine) << ")");
+            const hamstrip::subdiv::LevelStrip& l = level.strips[0];
+            REQUIRE(hamstrip::analyze_mesh(level.quads).consistently_oriented);
+            const std::vector<float> pos = as_float(level.mesh.positions);
             std::vector<uint32_t> list, list_ids;
-            reference_list(l.mesh, l.split.bits, list, list_ids);
+            reference_list(level.quads, l.split.bits, list, list_ids);
             const size_t T = list_ids.size();
             REQUIRE(l.strip.num_triangles() == T);
             std::set<uint32_t> seen;
@@ -156,14 +151,12 @@ TEST_CASE("gl id image: GL_TRIANGLE_STRIP of the GL strip draws exactly the tria
 
 TEST_CASE("gl id image: the comparison sees a strip with the wrong winding or the wrong triangle", "[gl]")
 {
-    render::ChainOptions co;
-    co.levels = 2;
-    std::vector<render::ChainLevel> chain;
-    REQUIRE(render::build_level_chain(model("cage_cube.obj"), co, chain).empty());
-    const render::ChainLevel& l = chain.back();
-    const std::vector<float> pos = as_float(l.positions);
+    const std::vector<hamstrip::subdiv::StripLevel> chain =
+        test::strip_levels(model("cage_cube.obj"), 2, hamstrip::FineStrategy::parallel);
+    const hamstrip::subdiv::LevelStrip& l = chain.back().strips[0];
+    const std::vector<float> pos = as_float(chain.back().mesh.positions);
     std::vector<uint32_t> list, list_ids;
-    reference_list(l.mesh, l.split.bits, list, list_ids);
+    reference_list(chain.back().quads, l.split.bits, list, list_ids);
     const render::View v = views(pos)[0];
     render::IdImage ref;
     REQUIRE(render::draw_ids(pos, list, render::Primitive::triangles, list_ids, v, size, size, true, ref) == "");

@@ -2,12 +2,12 @@
 // Khronos validator (npm gltf-validator, installed by scripts/setup.sh) run over every output.
 // The validator is required: without node or the package these tests fail, they never skip.
 #include "cli_support.h"
+#include "level_support.h"
 #include "test_support.h"
 
 #include <io/gltf_reader.h>
 #include <io/gltf_writer.h>
 #include <io/mesh_reader.h>
-#include <render/level_chain.h>
 
 #include <nlohmann/json.hpp>
 
@@ -92,6 +92,32 @@ std::string glb_bin(const std::string& glb)
     return glb.substr(at + 8, blen);
 }
 
+// The writer's levels from StripHierarchy's, as `subdiv --gltf` assembles them: each level's
+// own positions (none with a shared buffer), limit positions, GL strip, triangle list and a few
+// statistics, and the geometric errors.
+std::vector<hamstrip::io::GltfLevel> gltf_levels(const std::vector<hamstrip::subdiv::StripLevel>& chain, bool shared)
+{
+    std::vector<hamstrip::io::GltfLevel> out;
+    for (const hamstrip::subdiv::StripLevel& c : chain)
+    {
+        const hamstrip::Strip& strip = c.strips[0].strip;
+        hamstrip::io::GltfLevel g;
+        g.level = c.level;
+        g.num_vertices = c.mesh.num_vertices();
+        g.positions = c.mesh.positions;
+        g.limit_positions = c.limit_positions;
+        g.gl = strip.gl;
+        g.triangles = strip.triangles;
+        g.stats = {{"swaps", strip.num_swaps()}, {"acmr", {{"16", c.strips[0].stats.acmr16}}}};
+        out.push_back(std::move(g));
+    }
+    hamstrip::io::set_geometric_errors(out);
+    if (shared)
+        for (hamstrip::io::GltfLevel& g : out)
+            g.positions.clear();
+    return out;
+}
+
 struct Case
 {
     std::string model;
@@ -102,7 +128,7 @@ struct Case
 struct Written
 {
     fs::path path;
-    std::vector<hamstrip::render::ChainLevel> chain;
+    std::vector<hamstrip::subdiv::StripLevel> chain;
     hamstrip::io::GltfMode mode;
     bool shared;
 };
@@ -112,13 +138,9 @@ Written write_case(const Case& c, hamstrip::io::GltfMode mode, bool shared, cons
     Written w;
     w.mode = mode;
     w.shared = shared;
-    hamstrip::render::ChainOptions co;
-    co.levels = c.levels;
-    co.fine = c.fine;
-    const std::string problem = hamstrip::render::build_level_chain(model(c.model), co, w.chain);
-    INFO(c.model << ": " << problem);
-    REQUIRE(problem.empty());
-    const std::vector<hamstrip::io::GltfLevel> levels = hamstrip::render::gltf_levels(w.chain, shared);
+    INFO(c.model);
+    w.chain = test::strip_levels(model(c.model), c.levels, c.fine, true);
+    const std::vector<hamstrip::io::GltfLevel> levels = gltf_levels(w.chain, shared);
     hamstrip::io::GltfOptions o;
     o.mode = mode;
     if (shared) o.shared_positions = w.chain.back().limit_positions;
@@ -182,7 +204,8 @@ void check_written(const Written& w)
     int shared_view = -1;
     for (size_t l = 0; l < n; ++l)
     {
-        const hamstrip::render::ChainLevel& c = w.chain[l];
+        const hamstrip::subdiv::StripLevel& c = w.chain[l];
+        const hamstrip::Strip& strip = c.strips[0].strip;
         const hamstrip::io::GltfMeshLevel& g = r.levels[l];
         INFO("level " << c.level);
         CHECK(g.level == c.level);
@@ -192,7 +215,7 @@ void check_written(const Written& w)
 
         // Indices: the GL strip (mode 5) or the list in strip order (mode 4), in a type whose
         // maximum value (the restart value glTF forbids) never appears.
-        const std::vector<uint32_t>& expect = w.mode == hamstrip::io::GltfMode::triangle_strip ? c.strip.gl : c.strip.triangles;
+        const std::vector<uint32_t>& expect = w.mode == hamstrip::io::GltfMode::triangle_strip ? strip.gl : strip.triangles;
         CHECK(g.indices == expect);
         const nlohmann::json& ia = j["accessors"][prim["indices"].get<size_t>()];
         const int ct = ia["componentType"].get<int>();
@@ -204,19 +227,21 @@ void check_written(const Written& w)
         // Decoded with glTF's rule, the strip is exactly the triangle list, each triangle with
         // its quad's winding (these models are consistently oriented).
         const std::vector<uint32_t> tris = hamstrip::io::gltf_triangles(g.indices, g.mode);
-        REQUIRE(tris.size() == c.strip.triangles.size());
+        REQUIRE(tris.size() == strip.triangles.size());
         size_t wound = 0;
         for (size_t t = 0; t < tris.size(); t += 3)
-            wound += same_rotation(&tris[t], &c.strip.triangles[t]);
+            wound += same_rotation(&tris[t], &strip.triangles[t]);
         CHECK(wound == tris.size() / 3);
 
         // Positions and unit normals for every level.
-        const size_t V = c.mesh.num_vertices;
+        const size_t V = c.mesh.num_vertices();
         REQUIRE(g.positions.size() == 3 * V);
         REQUIRE(g.normals.size() == 3 * V);
         for (size_t v = 0; v < V; ++v)
             CHECK(std::fabs(std::hypot(g.normals[3 * v], g.normals[3 * v + 1], g.normals[3 * v + 2]) - 1.0) < 1e-6);
-        const std::vector<double>& want = w.shared ? c.limit_positions : c.positions;
+        // With a shared buffer every level shows the finest level's limit positions' prefix.
+        const std::vector<double>& finest = w.chain.back().limit_positions;
+        const std::vector<double>& want = w.shared ? finest : c.mesh.positions;
         size_t same = 0;
         for (size_t i = 0; i < 3 * V; ++i)
             same += g.positions[i] == float(want[i]);
@@ -233,8 +258,10 @@ void check_written(const Written& w)
             if (shared_view < 0) shared_view = view;
             CHECK(view == shared_view);
             CHECK(pa.value("byteOffset", 0) == 0);
-            const std::vector<double>& finest = w.chain.back().limit_positions;
-            CHECK(std::equal(c.limit_positions.begin(), c.limit_positions.end(), finest.begin()));
+            // Each level's own limit positions (the level taken as a cage) are that prefix:
+            // Catmull-Clark is stationary, so they agree up to rounding.
+            REQUIRE(c.limit_positions.size() == 3 * V);
+            CHECK(hamstrip::io::level_error(c.limit_positions, finest, hamstrip::io::bbox_diagonal(finest)) < 1e-12);
             for (uint32_t i : g.indices)
                 REQUIRE(i < V);
         }
@@ -242,8 +269,8 @@ void check_written(const Written& w)
         // Per-level statistics and the geometric error behind the coverage hints.
         REQUIRE(g.extras.contains("hamstrip"));
         const nlohmann::json& h = g.extras["hamstrip"];
-        CHECK(h["triangles"].get<uint32_t>() == c.strip.num_triangles());
-        CHECK(h["stats"]["swaps"].get<uint32_t>() == c.strip.num_swaps());
+        CHECK(h["triangles"].get<uint32_t>() == strip.num_triangles());
+        CHECK(h["stats"]["swaps"].get<uint32_t>() == strip.num_swaps());
         CHECK(h["stats"].contains("acmr"));
         CHECK(h["gl_winding_mismatches"].get<uint32_t>() == 0);
         CHECK(h["geometric_error"].get<double>() > 0.0);
@@ -333,17 +360,15 @@ TEST_CASE("gltf: the validator run catches a broken file (a restart index writte
 TEST_CASE("gltf: the writer refuses inconsistent levels and leaves no file", "[gltf]")
 {
     Scratch dir;
-    hamstrip::render::ChainOptions co;
-    co.levels = 2;
-    std::vector<hamstrip::render::ChainLevel> chain;
-    REQUIRE(hamstrip::render::build_level_chain(model("cage_cube.obj"), co, chain).empty());
+    const std::vector<hamstrip::subdiv::StripLevel> chain =
+        test::strip_levels(model("cage_cube.obj"), 2, hamstrip::FineStrategy::parallel, true);
     const fs::path out = dir / "x.glb";
     std::string error;
     hamstrip::io::GltfOptions o;
 
     SECTION("an index outside the level's vertices")
     {
-        std::vector<hamstrip::io::GltfLevel> levels = hamstrip::render::gltf_levels(chain, false);
+        std::vector<hamstrip::io::GltfLevel> levels = gltf_levels(chain, false);
         levels[1].gl[5] = levels[1].num_vertices;
         CHECK_FALSE(hamstrip::io::write_gltf(out.string(), levels, o, error));
         CHECK(error.find("level 1") != std::string::npos);
@@ -351,14 +376,14 @@ TEST_CASE("gltf: the writer refuses inconsistent levels and leaves no file", "[g
     }
     SECTION("a GL strip that is not the triangle list")
     {
-        std::vector<hamstrip::io::GltfLevel> levels = hamstrip::render::gltf_levels(chain, false);
+        std::vector<hamstrip::io::GltfLevel> levels = gltf_levels(chain, false);
         std::swap(levels[2].gl[10], levels[2].gl[11]);
         CHECK_FALSE(hamstrip::io::write_gltf(out.string(), levels, o, error));
         CHECK(error.find("level 2") != std::string::npos);
     }
     SECTION("a shared buffer that disagrees with a level's limit positions")
     {
-        std::vector<hamstrip::io::GltfLevel> levels = hamstrip::render::gltf_levels(chain, true);
+        std::vector<hamstrip::io::GltfLevel> levels = gltf_levels(chain, true);
         o.shared_positions = chain.back().limit_positions;
         o.shared_positions[3 * 7 + 1] += 0.01; // vertex 7 exists on every level
         CHECK_FALSE(hamstrip::io::write_gltf(out.string(), levels, o, error));
@@ -366,7 +391,7 @@ TEST_CASE("gltf: the writer refuses inconsistent levels and leaves no file", "[g
     }
     SECTION("a shared buffer smaller than the finest level")
     {
-        std::vector<hamstrip::io::GltfLevel> levels = hamstrip::render::gltf_levels(chain, true);
+        std::vector<hamstrip::io::GltfLevel> levels = gltf_levels(chain, true);
         o.shared_positions = chain[1].limit_positions;
         CHECK_FALSE(hamstrip::io::write_gltf(out.string(), levels, o, error));
     }

@@ -4,10 +4,10 @@
 #include "commands.h"
 
 #include <io/gltf_reader.h>
+#include <hamstrip/strip_hierarchy.h>
 #include <nlohmann/json.hpp>
 #include <render/gl_draw.h>
 #include <render/image.h>
-#include <render/level_chain.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -131,25 +131,26 @@ std::vector<std::vector<Tile>> mesh_rows(const RenderOptions& o)
     std::vector<std::vector<Tile>> rows;
     for (const std::string& name : split_list(o.fine))
     {
-        render::ChainOptions co;
-        co.levels = top;
-        co.allow_non_manifold = true; // a picture of a Klein bottle is still a picture
-        if (!parse_fine_strategy(name, co.fine)) throw Error(exit_usage, "unknown fine strategy '" + name + "'");
-        std::vector<render::ChainLevel> chain;
-        if (std::string p = render::build_level_chain(cage, co, chain); !p.empty())
-            throw Error(exit_topology, o.input + ": " + p);
+        subdiv::HierarchyOptions ho;
+        ho.levels = top;
+        ho.allow_non_manifold = true; // a picture of a Klein bottle is still a picture
+        ho.strategies.resize(1);
+        if (!parse_fine_strategy(name, ho.strategies[0])) throw Error(exit_usage, "unknown fine strategy '" + name + "'");
+        subdiv::StripHierarchy h(cage, ho);
         std::vector<Tile> row;
-        for (const render::ChainLevel& c : chain)
+        while (h.next())
         {
-            if (!o.sheet && c.level != top) continue;
+            const subdiv::StripLevel& l = h.level();
+            if (l.strips.empty() || (!o.sheet && l.level != top)) continue;
             Tile t;
-            t.level = c.level;
-            t.positions.assign(c.positions.begin(), c.positions.end());
-            t.indices = c.strip.gl;
-            const std::string how = c.level != first ? name : name == "native" ? "base, all (0,2)" : "base, cache bands";
-            t.caption = {"level " + std::to_string(c.level) + "  " + how, index_caption(t)};
+            t.level = l.level;
+            t.positions.assign(l.mesh.positions.begin(), l.mesh.positions.end());
+            t.indices = l.strips[0].strip.gl;
+            const std::string how = l.level != first ? name : name == "native" ? "base, all (0,2)" : "base, cache bands";
+            t.caption = {"level " + std::to_string(l.level) + "  " + how, index_caption(t)};
             row.push_back(std::move(t));
         }
+        if (!h.ok()) throw Error(exit_topology, o.input + ": " + h.message());
         rows.push_back(std::move(row));
     }
     if (rows.empty()) throw Error(exit_usage, "--fine names no strategy");

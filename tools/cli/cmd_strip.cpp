@@ -89,7 +89,7 @@ int run_strip(const StripOptions& o)
         if (results.size() != 1) throw Error(exit_usage, "--gltf writes one strip: not with several components");
         GltfExport gltf(o.gltf, o.input);
         const PartResult& r = results[0];
-        gltf.add_level(0, poly, r.strip, strip_json(summarize(r.strip, r.chosen.split, r.chosen.name)), false);
+        gltf.add_level(0, poly, r.strip, strip_json(summarize(r.strip, r.chosen.split, r.chosen.name)));
         gltf.write({{"input", o.input}, {"strategy", r.chosen.name}});
     }
     // Outputs: the triangles of every part in strip order in one OBJ over the (possibly

@@ -1,8 +1,8 @@
-// --gltf for strip and subdiv (gltf_export.h): per-level limit positions, geometric errors and
-// the atomic write of the LOD chain.
+// --gltf for strip and subdiv (gltf_export.h): the levels' geometric errors, the shared buffer
+// and the atomic write of the LOD chain.
 #include "gltf_export.h"
 
-#include <hamstrip/subdiv.h>
+#include <filesystem>
 
 namespace hamstrip::cli
 {
@@ -19,10 +19,13 @@ void add_gltf_options(CLI::App* c, GltfCliOptions& o, bool levels)
     if (levels)
         c->add_flag("--shared-vertices", o.shared_vertices,
                     "one vertex buffer of limit positions for all levels, each level indexing a prefix of it");
+    if (levels)
+        c->add_flag("--timings-in-extras", o.timings_in_extras,
+                    "also record each level's times in its extras (the file then differs from run to run)");
 }
 
 void GltfExport::add_level(uint32_t level, const PolyMesh& mesh, const Strip& strip, const nlohmann::json& stats,
-                           bool limit, bool allow_non_manifold)
+                           const std::vector<double>& limit_positions)
 {
     if (!enabled()) return;
     io::GltfLevel g;
@@ -32,47 +35,30 @@ void GltfExport::add_level(uint32_t level, const PolyMesh& mesh, const Strip& st
     g.gl = strip.gl;
     g.triangles = strip.triangles;
     g.stats = stats;
-    if (limit)
-    {
-        // The level's own limit positions, from the level taken as a cage: Catmull-Clark is
-        // stationary, so these must equal the finest level's for the same vertex index.
-        subdiv::RefineOptions ro;
-        ro.levels = 0;
-        ro.limit_positions = true;
-        ro.allow_non_manifold = allow_non_manifold;
-        subdiv::Hierarchy h;
-        if (std::string p = subdiv::refine_uniform(mesh, ro, h); !p.empty())
-            throw Error(exit_internal, input_ + ": level " + std::to_string(level) + ": limit positions: " + p);
-        g.limit_positions = std::move(h.levels[0].limit_positions);
-    }
+    g.limit_positions = limit_positions;
     levels_.push_back(std::move(g));
 }
 
-void GltfExport::write(const nlohmann::json& extras) const
+void GltfExport::write(nlohmann::json extras)
 {
     if (!enabled()) return;
     if (levels_.empty()) throw Error(exit_internal, input_ + ": no strip level to write to " + o_.path);
-    std::vector<io::GltfLevel> levels = levels_;
     io::GltfOptions go;
     go.mode = o_.mode == "triangles" ? io::GltfMode::triangles : io::GltfMode::triangle_strip;
-    go.asset_extras = extras;
-    const std::vector<double>& finest_limit = levels.back().limit_positions;
-    if (!finest_limit.empty())
-    {
-        // Geometric error of every level against the limit surface, relative to its size.
-        const double diagonal = io::bbox_diagonal(finest_limit);
-        for (io::GltfLevel& g : levels)
-            g.geometric_error = io::level_error(g.positions, g.limit_positions, diagonal);
-    }
+    extras["input"] = std::filesystem::path(input_).filename().string();
+    go.asset_extras = std::move(extras);
+    // Geometric error of every level against the limit surface, relative to its size.
+    io::set_geometric_errors(levels_);
     if (o_.shared_vertices)
     {
-        if (finest_limit.empty()) throw Error(exit_internal, input_ + ": --shared-vertices needs limit positions");
-        go.shared_positions = finest_limit;
-        for (io::GltfLevel& g : levels)
+        if (levels_.back().limit_positions.empty())
+            throw Error(exit_internal, input_ + ": --shared-vertices needs limit positions");
+        go.shared_positions = levels_.back().limit_positions;
+        for (io::GltfLevel& g : levels_)
             g.positions.clear();
     }
     std::string glb;
-    if (std::string p = io::gltf_glb(levels, go, glb); !p.empty()) throw Error(exit_internal, o_.path + ": " + p);
+    if (std::string p = io::gltf_glb(levels_, go, glb); !p.empty()) throw Error(exit_internal, o_.path + ": " + p);
     write_output(o_.path, glb, input_);
 }
 

@@ -8,7 +8,7 @@
 #include <io/gltf_writer.h>
 
 #include <hamstrip/hamstrip.h>
-#include <hamstrip/shapes.h>
+#include <hamstrip/poly_mesh.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -21,12 +21,14 @@ namespace hamstrip::cli
 
 struct GltfCliOptions
 {
-    std::string path;          // --gltf; empty: no glTF output
+    std::string path;           // --gltf; empty: no glTF output
     std::string mode = "strip"; // --gltf-mode strip (5) | triangles (4)
     bool shared_vertices = false;
+    bool timings_in_extras = false; // --timings-in-extras: times make the bytes differ run to run
 };
 
-// Adds --gltf, --gltf-mode and (when `levels`, i.e. for subdiv) --shared-vertices.
+// Adds --gltf, --gltf-mode and (when `levels`, i.e. for subdiv) --shared-vertices and
+// --timings-in-extras.
 void add_gltf_options(CLI::App* command, GltfCliOptions& options, bool levels);
 
 class GltfExport
@@ -35,15 +37,16 @@ public:
     GltfExport(const GltfCliOptions& options, const std::string& input) : o_(options), input_(input) {}
     bool enabled() const { return !o_.path.empty(); }
 
-    // Records one level: its mesh (positions and quads, as refined) and its strip. With
-    // `limit` (subdiv), the level's own limit positions are computed (OpenSubdiv, the level as
-    // a cage), for its geometric error and for the shared-vertex check. Throws Error.
-    void add_level(uint32_t level, const PolyMesh& mesh, const Strip& strip, const nlohmann::json& stats, bool limit,
-                   bool allow_non_manifold = false);
+    // Records one level: its mesh (positions and quads, as refined), its strip, the statistics
+    // for its extras and, for subdiv, its own limit positions (StripHierarchy), from which the
+    // levels' geometric errors and the shared buffer come.
+    void add_level(uint32_t level, const PolyMesh& mesh, const Strip& strip, const nlohmann::json& stats,
+                   const std::vector<double>& limit_positions = {});
 
-    // Writes the chain atomically: exit_internal if the writer's checks refuse the levels,
-    // exit_output if the file cannot be written. `extras` goes into asset.extras.
-    void write(const nlohmann::json& extras) const;
+    // Writes the chain atomically, once: exit_internal if the writer's checks refuse the
+    // levels, exit_output if the file cannot be written. `extras` goes into asset.extras, with
+    // "input" set to the input's base name: a file that users distribute names no local path.
+    void write(nlohmann::json extras);
 
 private:
     GltfCliOptions o_;

@@ -269,6 +269,14 @@ double level_error(std::span<const double> positions, std::span<const double> li
     return diagonal > 0 ? worst / diagonal : 0;
 }
 
+void set_geometric_errors(std::span<GltfLevel> levels)
+{
+    if (levels.empty() || levels.back().limit_positions.empty()) return;
+    const double diagonal = bbox_diagonal(levels.back().limit_positions);
+    for (GltfLevel& g : levels)
+        g.geometric_error = level_error(g.positions, g.limit_positions, diagonal);
+}
+
 std::vector<double> screen_coverage(std::span<const double> errors, double pixel_tolerance, double screen_height)
 {
     const size_t n = errors.size();

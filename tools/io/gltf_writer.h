@@ -87,6 +87,11 @@ double bbox_diagonal(std::span<const double> positions);
 // positions (the first V of `limit`), divided by `diagonal`.
 double level_error(std::span<const double> positions, std::span<const double> limit, double diagonal);
 
+// Sets every level's geometric_error: level_error of its positions against its own limit
+// positions, over the bounding-box diagonal of the finest level's (levels.back()) limit
+// positions. Leaves the levels alone when the finest level has no limit positions.
+void set_geometric_errors(std::span<GltfLevel> levels);
+
 // MSFT_screencoverage from the levels' errors (coarse to fine, as gltf_glb takes them), finest
 // level first. A level shown on a screen H pixels high at coverage c (the share of the screen's
 // area the object covers) spans about sqrt(c) * H pixels, so its error is e * sqrt(c) * H pixels.

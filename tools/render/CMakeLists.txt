@@ -1,5 +1,4 @@
-# hamstrip_render: pictures of strips drawn by a real GL (headless OSMesa), PNG through stb, and
-# the cage-to-levels driver that feeds them (and the glTF writer) from an OBJ cage.
+# hamstrip_render: pictures of strips drawn by a real GL (headless OSMesa), PNG through stb.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 # libstb-dev ships the headers under include/stb and the compiled implementations in libstb.
