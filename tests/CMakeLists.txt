@@ -24,3 +24,13 @@ add_dependencies(hamstrip_tests hamstrip)
 # gltf_test, gl_id_test: the glTF writer/reader, OSMesa drawing and the cage-to-levels driver.
 target_link_libraries(hamstrip_tests PRIVATE hamstrip_render)
 catch_discover_tests(hamstrip_tests)
+# The installed package is enough: install, build tools/examples against it alone, run it.
+# A sanitizer build's static libraries need the sanitizer runtimes in the example's link too.
+set(HAMSTRIP_EXAMPLE_FLAGS "")
+if(HAMSTRIP_SANITIZE)
+  set(HAMSTRIP_EXAMPLE_FLAGS "-fsanitize=address,undefined")
+endif()
+add_test(NAME "install: the example builds and runs against cmake --install alone"
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 "-DEXAMPLE_FLAGS=${HAMSTRIP_EXAMPLE_FLAGS}"
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-example -P ${CMAKE_CURRENT_SOURCE_DIR}/install_example.cmake)

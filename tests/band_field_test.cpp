@@ -1,4 +1,4 @@
-// The band strategies' level field (lib/src/strategy_bands.cpp), checked from the inside: its
+// The band strategies' level field (lib/src/strategies/strategy_bands.cpp), checked from the inside: its
 // sweeps run on a vertex adjacency of their own with a bitmap as the visited mark, take the far
 // vertex from the first sweep's queue and the 2-colouring from a pass over the faces, so every
 // level is compared with the public vertex_levels, an independent search over the corner star,

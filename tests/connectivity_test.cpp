@@ -127,7 +127,7 @@ TEST_CASE("build_quad_mesh: rebuilding into the same QuadMesh equals a fresh bui
     // The builder reuses the buffers `out` holds as scratch space: meshes of growing and
     // shrinking sizes, a failure in between (which must leave `out` empty) and a rebuild from
     // the mesh's own corner array must all give exactly what a fresh QuadMesh gets.
-    // The 520 x 521 torus takes the large-buffer path (huge pages, lib/src/huge_pages.h) both
+    // The 520 x 521 torus takes the large-buffer path (huge pages, lib/src/support/huge_pages.h) both
     // when it grows the buffers and when the next, small mesh reuses them.
     const std::vector<PolyMesh> meshes = {make_torus(12, 7), make_cube(3),       make_torus(3, 3),
                                           make_klein(8, 6),  make_torus(520, 521), make_genus(3),
@@ -373,7 +373,7 @@ namespace
 // A closed quad "bipyramid": apex T and bottom apex B over a ring r_0 .. r_{2k-1}, with faces
 // (T, r_2i, r_2i+1, r_2i+2) and (B, r_2i+2, r_2i+1, r_2i). Apex T has valence k. With T as
 // vertex 0 it is the lower endpoint of all k of its edges, more than build_quad_mesh's
-// one-pass matcher keeps per vertex (lib/src/quad_edge_match.h), so its overflow path runs.
+// one-pass matcher keeps per vertex (lib/src/mesh/quad_edge_match.h), so its overflow path runs.
 PolyMesh bipyramid(uint32_t k, bool apex_first)
 {
     const uint32_t ring = 2 * k;

@@ -78,7 +78,7 @@ TEST_CASE("run_strategy and extract_strip: large meshes, reused and fresh object
 {
     // From 175k faces (the strip's triangle list, 24 bytes a face) to 262k (the halfedge
     // tables, 16 bytes a face) the core's buffers reach 4 MB and take the huge-page path
-    // (lib/src/huge_pages.h), which the small meshes above never reach. A Strip reused across growing and shrinking
+    // (lib/src/support/huge_pages.h), which the small meshes above never reach. A Strip reused across growing and shrinking
     // meshes must hold exactly what a fresh one does, and every strip must verify (the
     // independent checker's maps would take seconds here; it checks the small meshes above).
     // The 520 x 521 torus is not 2-colourable (an odd cycle around it), so the general forest

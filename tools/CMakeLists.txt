@@ -25,3 +25,6 @@ target_link_libraries(hamstrip PRIVATE meshoptimizer::meshoptimizer OpenMeshCore
 target_compile_definitions(hamstrip PRIVATE HAMSTRIP_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 target_link_libraries(hamstrip PRIVATE hamstrip_render) # `hamstrip render`
 install(TARGETS hamstrip)
+# tools/examples: programs that need only the installed package (tests/install_example.cmake
+# also builds them against a `cmake --install` of this build).
+add_subdirectory(examples)

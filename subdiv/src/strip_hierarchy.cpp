@@ -118,7 +118,8 @@ bool StripHierarchy::next()
         ro.allow_non_manifold = options_.allow_non_manifold;
         Hierarchy h;
         if (std::string p = refine_uniform(current_.mesh, ro, h); !p.empty())
-            return fail(HierarchyError::internal, level_prefix(current_.level) + "limit positions: " + p);
+            return fail(current_.level == 0 ? HierarchyError::invalid_cage : HierarchyError::internal,
+                        level_prefix(current_.level) + "limit positions: " + p);
         current_.limit_positions = std::move(h.levels[0].limit_positions);
         current_.limit_ms = ms_since(t);
     }
