@@ -6,7 +6,8 @@ set -eu
 PKGS="build-essential cmake ninja-build git pkg-config ca-certificates \
   libosd-dev libopenmesh-dev libeigen3-dev catch2 \
   libcli11-dev nlohmann-json3-dev libtinygltf-dev libstb-dev \
-  libmeshoptimizer-dev libosmesa6-dev"
+  libmeshoptimizer-dev libosmesa6-dev \
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest"
 
 # `setup.sh fuzz` adds clang and its sanitizer/libFuzzer runtime for scripts/fuzz.sh.
 if [ "${1:-}" = "fuzz" ]; then
