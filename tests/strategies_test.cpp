@@ -194,3 +194,32 @@ TEST_CASE("band_diagonals: an explicit field source", "[strategies]")
     CHECK(r.split.flips == 0);
     CHECK_FALSE(r.fell_back);
 }
+
+TEST_CASE("strip_mesh: the one-call job gives run_strategy's bits and their strip, checked", "[strategies]")
+{
+    std::mt19937_64 rng(77);
+    for (int k = 0; k < 6; ++k)
+    {
+        const uint32_t n = 3 + uint32_t(rng() % 14), m = 3 + uint32_t(rng() % 14);
+        const QuadMesh mesh = test::quad_mesh(test::scrambled(make_torus(n, m), rng));
+        for (const std::string& name : strategy_names())
+        {
+            INFO(n << "x" << m << " " << name);
+            StrategyOptions o;
+            o.name = name;
+            o.seed = uint64_t(k) + 1;
+            MeshStrip got;
+            REQUIRE(strip_mesh(mesh, o, got) == "");
+            const StrategyResult want = run_strategy(mesh, o);
+            CHECK(got.chosen.bits == want.bits);
+            CHECK(got.chosen.name == want.name);
+            Strip strip;
+            REQUIRE(extract_strip(mesh, want.bits, strip));
+            CHECK(got.strip.gl == strip.gl);
+            CHECK(got.strip.generalized == strip.generalized);
+            CHECK(checker::check_strip(mesh.corners, got.strip) == "");
+            CHECK(got.split_ms >= 0);
+            CHECK(got.strip_ms >= 0);
+        }
+    }
+}

@@ -182,6 +182,18 @@ const char* default_strategy();
 // O(F) for every strategy.
 StrategyResult run_strategy(const QuadMesh& mesh, const StrategyOptions& options);
 
+// The single-mesh job as one call: run_strategy, then the strip walk (extract_strip), with the
+// checks every caller needs. Returns "" with `out` filled, else the invariant that failed (a
+// bug: every strategy ends with JoinCycles over a flip set that suffices, S = F at worst).
+// The times are wall clock, for reports. O(F).
+struct MeshStrip
+{
+    StrategyResult chosen;
+    Strip strip;
+    double split_ms = 0, strip_ms = 0;
+};
+[[nodiscard]] std::string strip_mesh(const QuadMesh& mesh, const StrategyOptions& options, MeshStrip& out);
+
 // Splits with the choice's candidates, then over all faces if cycles remain. O(F).
 StrategyResult finish_split(const QuadMesh& mesh, DiagonalChoice choice, std::string name);
 
