@@ -741,3 +741,135 @@ TEST_CASE("write_file_atomic: missing or read-only directory, one clear line, no
         CHECK(error.rfind("/proc/self/hamstrip_test.obj: cannot create", 0) == 0);
     }
 }
+
+#include <sys/stat.h> // umask, for the new-file permission test below
+
+namespace
+{
+
+// Names in a directory, hidden ones included, in directory order (the tests expect one or none).
+std::vector<std::string> listing(const fs::path& dir)
+{
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir))
+        names.push_back(e.path().filename().string());
+    return names;
+}
+
+// Sets HAMSTRIP_NO_O_TMPFILE=1 (the named fallback) while it lives.
+struct NamedFallback
+{
+    NamedFallback() { ::setenv("HAMSTRIP_NO_O_TMPFILE", "1", 1); }
+    ~NamedFallback() { ::unsetenv("HAMSTRIP_NO_O_TMPFILE"); }
+};
+
+} // namespace
+
+TEST_CASE("AtomicFile: streamed chunks appear under the name only at commit", "[io]")
+{
+    TempDir dir;
+    const std::string path = dir.file("level-5.obj");
+    std::string expected, error;
+    hamstrip::io::AtomicFile file;
+    REQUIRE(file.open(path, error));
+    for (int i = 0; i < 3000; ++i) // small chunks, gathered into large writes
+    {
+        const std::string line = "v " + std::to_string(i) + " 0 0\n";
+        REQUIRE(file.write(line, error));
+        expected += line;
+    }
+    const std::string big(3u << 20, 'x'); // a chunk over the gathering size goes straight through
+    REQUIRE(file.write(big, error));
+    REQUIRE(file.write("end\n", error));
+    expected += big + "end\n";
+    // On a file system with O_TMPFILE the data has no name at all while it is written.
+    if (file.unnamed())
+        CHECK(listing(dir.path()).empty());
+    else
+        WARN("no O_TMPFILE here: the named fallback was used");
+    CHECK_FALSE(fs::exists(path));
+    REQUIRE(file.commit(error));
+    CHECK(slurp(path) == expected);
+    CHECK(listing(dir.path()) == std::vector<std::string>{"level-5.obj"});
+
+    // Replacing keeps the old file's permissions and leaves no hidden link name behind.
+    fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    hamstrip::io::AtomicFile again;
+    REQUIRE(again.open(path, error));
+    REQUIRE(again.write("new\n", error));
+    CHECK(slurp(path) == expected); // the old file stays until the commit
+    REQUIRE(again.commit(error));
+    CHECK(slurp(path) == "new\n");
+    CHECK((fs::status(path).permissions() & fs::perms::all) ==
+          (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
+    CHECK(listing(dir.path()) == std::vector<std::string>{"level-5.obj"});
+}
+
+TEST_CASE("AtomicFile: a new file gets 0666 less the umask", "[io]")
+{
+    TempDir dir;
+    std::string error;
+    const mode_t old = ::umask(027);
+    const bool ok = hamstrip::io::write_file_atomic(dir.file("new.obj"), "x", error);
+    ::umask(old);
+    REQUIRE(ok);
+    CHECK((fs::status(dir.file("new.obj")).permissions() & fs::perms::all) ==
+          (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
+}
+
+TEST_CASE("AtomicFile: abandoning or destroying an open file leaves the old one and nothing else", "[io]")
+{
+    TempDir dir;
+    const std::string path = dir.write("out.strip", "old");
+    std::string error;
+    {
+        hamstrip::io::AtomicFile file;
+        REQUIRE(file.open(path, error));
+        REQUIRE(file.write("partial", error));
+        file.abandon();
+        CHECK_FALSE(file.is_open());
+        CHECK_FALSE(file.write("more", error));
+        CHECK(error == path + ": write failed (the file is not open)");
+        CHECK_FALSE(file.commit(error));
+        CHECK(error == path + ": cannot replace the file (it is not open)");
+    }
+    {
+        hamstrip::io::AtomicFile file;
+        REQUIRE(file.open(path, error));
+        REQUIRE(file.write("partial", error));
+    } // destroyed uncommitted
+    CHECK(slurp(path) == "old");
+    CHECK(listing(dir.path()) == std::vector<std::string>{"out.strip"});
+    // open() checks what write_file_atomic checks, with the same messages.
+    hamstrip::io::AtomicFile file;
+    const std::string inputs[1] = {path};
+    CHECK_FALSE(file.open(path, error, inputs));
+    CHECK(error == path + ": refusing to overwrite the input file " + path);
+    CHECK_FALSE(file.open(dir.file("no/out.obj"), error));
+    CHECK(error == dir.file("no/out.obj") + ": directory '" + dir.file("no") + "' does not exist");
+}
+
+TEST_CASE("AtomicFile: the named fallback is listed for signal handlers and removed by them", "[io]")
+{
+    NamedFallback fallback;
+    TempDir dir;
+    const std::string path = dir.file("out.obj");
+    std::string error;
+    hamstrip::io::AtomicFile file;
+    REQUIRE(file.open(path, error));
+    CHECK_FALSE(file.unnamed());
+    REQUIRE(file.write("data", error));
+    const std::vector<std::string> during = listing(dir.path());
+    REQUIRE(during.size() == 1);
+    CHECK(during[0].rfind(".out.obj.tmp-", 0) == 0);
+    // What a SIGINT/SIGTERM handler calls: the temporary goes, and the abandon after it is harmless.
+    CHECK(hamstrip::io::remove_temporaries_in_flight() == 1);
+    CHECK(listing(dir.path()).empty());
+    CHECK(hamstrip::io::remove_temporaries_in_flight() == 0);
+    file.abandon();
+    // A complete write through the fallback, over an existing file, leaves only the file.
+    REQUIRE(hamstrip::io::write_file_atomic(path, "first", error));
+    REQUIRE(hamstrip::io::write_file_atomic(path, "second", error, {}, {.sync = true}));
+    CHECK(slurp(path) == "second");
+    CHECK(listing(dir.path()) == std::vector<std::string>{"out.obj"});
+}

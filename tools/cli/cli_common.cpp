@@ -1,7 +1,7 @@
 // Shared CLI steps: loading a mesh file, validating it as a quad mesh, atomic output.
 #include "cli_common.h"
+#include "output_set.h"
 
-#include <io/atomic_file.h>
 #include <io/mesh_reader.h>
 
 #include <hamstrip/subdiv.h>
@@ -83,10 +83,11 @@ std::string part_path(const std::string& path, size_t k, size_t n)
 
 void write_output(const std::string& path, const std::string& content, const std::string& input)
 {
-    std::string error;
-    const std::string inputs[1] = {input};
-    const std::span<const std::string> in = input.empty() ? std::span<const std::string>() : inputs;
-    if (!io::write_file_atomic(path, content, error, in)) throw Error(exit_output, error);
+    // Into the run's output set, so that a failure or SIGINT/SIGTERM removes it with the rest.
+    if (OutputSet* set = OutputSet::innermost()) return set->write(path, content, input);
+    OutputSet single; // outside any set (not the CLI's own path): one file, kept at once
+    single.write(path, content, input);
+    single.commit();
 }
 
 } // namespace hamstrip::cli

@@ -1,6 +1,8 @@
-// Subcommand registry: the list of commands and the dispatch to the selected one.
+// Subcommand registry: the list of commands and the dispatch to the selected one, which runs
+// inside one output set.
 #include "commands.h"
 #include "heap_policy.h"
+#include "output_set.h"
 
 namespace hamstrip::cli
 {
@@ -28,7 +30,12 @@ int run_selected(CLI::App& app)
         if (c.app->parsed())
         {
             if (c.keeps_freed_memory) keep_freed_memory();
-            return c.run();
+            // Every file the command writes (write_output) joins this set: a command that throws,
+            // or is stopped by SIGINT/SIGTERM, leaves none of its outputs (output_set.h).
+            OutputSet outputs;
+            const int code = c.run();
+            outputs.commit();
+            return code;
         }
     (void)app;
     return 1;

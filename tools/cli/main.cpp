@@ -2,6 +2,7 @@
 // one line on stderr and a documented exit code (docs/cli.md).
 #include "cli_common.h"
 #include "commands.h"
+#include "output_set.h"
 
 #include <CLI/CLI.hpp>
 
@@ -12,9 +13,10 @@
 int main(int argc, char** argv)
 {
     using namespace hamstrip::cli;
+    install_interrupt_handlers(); // first: SIGINT/SIGTERM at any later point exit 130/143 cleanly
     CLI::App app{"hamstrip: Hamiltonian triangle strips on quad meshes and their Catmull-Clark levels.\n"
                  "Exit codes: 0 ok, 1 usage, 2 input, 3 topology, 4 output, 5 invalid strip, 6 internal,\n"
-                 "7 too large. See docs/cli.md."};
+                 "7 too large, 130 SIGINT, 143 SIGTERM (outputs of the run removed). See docs/cli.md."};
     app.require_subcommand(1);
     app.set_version_flag("--version", "hamstrip 0.1.0");
     register_commands(app);
