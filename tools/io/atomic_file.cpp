@@ -10,6 +10,7 @@
 #include <climits>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fcntl.h>
 #include <filesystem>
 #include <mutex>
@@ -179,10 +180,21 @@ std::string cannot_create(const std::string& path, const fs::path& dir, int err)
     return path + ": cannot create a temporary file in '" + dir.string() + "' (" + reason(err) + ")";
 }
 
+// Threads inside an InterruptsDeferred section. A signal is delivered to a thread that does not
+// block it, so with other threads (OSMesa's llvmpipe workers) a handler can run while the writing
+// thread names a file; it waits for that step to end, so it never sees the file half-recorded.
+std::atomic<int> naming_threads{0};
+
 } // namespace
 
 int remove_temporaries_in_flight() noexcept
 {
+    // Bounded (2 s): a thread that stopped inside the section must not keep the process alive.
+    for (int waited = 0; naming_threads.load() > 0 && waited < 2000; ++waited)
+    {
+        const timespec ms{0, 1000000};
+        nanosleep(&ms, nullptr);
+    }
     int removed = 0;
     for (TempSlot& s : temp_slots)
         if (s.state.load(std::memory_order_acquire) == slot_held && ::unlink(s.name) == 0) ++removed;
@@ -196,10 +208,12 @@ InterruptsDeferred::InterruptsDeferred() noexcept
     sigaddset(&set, SIGINT);
     sigaddset(&set, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &set, &previous_);
+    naming_threads.fetch_add(1);
 }
 
 InterruptsDeferred::~InterruptsDeferred()
 {
+    naming_threads.fetch_sub(1);
     pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
 }
 

@@ -71,9 +71,11 @@ bool same_file_as_input(const std::string& path, std::span<const std::string> in
 
 // Async-signal-safe, for a program's own SIGINT/SIGTERM handler: unlinks the named temporary
 // files of the writes in flight (fallback temporaries, and the hidden name a replacing commit
-// holds for two system calls). Returns how many it removed. When a named temporary is created and
-// SIGINT or SIGTERM still has its default action, a handler that calls this and then dies of the
-// signal is installed, so programs without a handler of their own are covered too.
+// holds for two system calls), after waiting (2 s at most) for any other thread to leave its
+// InterruptsDeferred section, so that the caller then sees every file named and recorded or not
+// named. Returns how many it removed. When a named temporary is created and SIGINT or SIGTERM
+// still has its default action, a handler that calls this and then dies of the signal is
+// installed, so programs without a handler of their own are covered too.
 int remove_temporaries_in_flight() noexcept;
 
 // Holds SIGINT and SIGTERM back in the calling thread while it lives (they are delivered when it
