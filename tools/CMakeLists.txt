@@ -28,3 +28,4 @@ install(TARGETS hamstrip)
 # tools/examples: programs that need only the installed package (tests/install_example.cmake
 # also builds them against a `cmake --install` of this build).
 add_subdirectory(examples)
+add_subdirectory(python) # the Python module: HAMSTRIP_BUILD_PYTHON, left out of sanitizer builds (docs/python.md)
