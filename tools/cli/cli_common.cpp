@@ -4,7 +4,7 @@
 
 #include <io/mesh_reader.h>
 
-#include <hamstrip/subdiv.h>
+#include <hamstrip/strip_hierarchy.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -36,17 +36,26 @@ PolyMesh apply_subdivide_first(const std::string& path, PolyMesh mesh, const Inp
     if (!policy.subdivide_first ||
         std::all_of(mesh.face_sizes.begin(), mesh.face_sizes.end(), [](uint32_t n) { return n == 4; }))
         return mesh;
-    subdiv::RefineOptions options;
+    subdiv::HierarchyOptions options;
     options.levels = 1;
-    subdiv::Hierarchy h;
-    const std::string error = subdiv::refine_uniform(mesh, options, h);
-    if (!error.empty()) throw Error(exit_topology, path + ": " + error);
-    PolyMesh out;
-    subdiv::Level& l1 = h.levels[1];
-    out.positions = std::move(l1.positions);
-    out.indices = std::move(l1.indices);
-    out.face_sizes.assign(out.indices.size() / 4, 4);
-    return out;
+    options.strips = false;
+    subdiv::StripHierarchy h(std::move(mesh), options);
+    while (h.next() && h.level().level < 1)
+    {
+    }
+    if (!h.ok()) throw Error(hierarchy_exit(h.error()), path + ": " + h.message());
+    return std::move(h.level().mesh);
+}
+
+int hierarchy_exit(subdiv::HierarchyError e)
+{
+    switch (e)
+    {
+    case subdiv::HierarchyError::invalid_cage: return exit_topology;
+    case subdiv::HierarchyError::too_large: return exit_too_large;
+    case subdiv::HierarchyError::bad_options: return exit_usage;
+    default: return exit_internal;
+    }
 }
 
 std::vector<PolyMesh> apply_components(const PolyMesh& mesh, const InputPolicy& policy)

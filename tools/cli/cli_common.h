@@ -3,7 +3,8 @@
 #pragma once
 
 #include <hamstrip/hamstrip.h>
-#include <hamstrip/shapes.h>
+#include <hamstrip/poly_mesh.h>
+#include <hamstrip/strip_hierarchy.h>
 
 #include <chrono>
 #include <stdexcept>
@@ -70,6 +71,9 @@ struct InputPolicy
 // level 1 (OpenSubdiv), which is all quads. Quad meshes are returned unchanged. Throws
 // Error(exit_topology) if the cage cannot be refined.
 PolyMesh apply_subdivide_first(const std::string& path, PolyMesh mesh, const InputPolicy& policy);
+
+// The exit code of a StripHierarchy failure (strip_hierarchy.h).
+int hierarchy_exit(subdiv::HierarchyError e);
 
 // Splits a mesh into its connected components (through shared edges) when --components each
 // is set and there is more than one; otherwise returns the mesh alone. Each part keeps every

@@ -140,21 +140,6 @@ struct OutputLog
     }
 };
 
-int hierarchy_exit(subdiv::HierarchyError e)
-{
-    switch (e)
-    {
-    case subdiv::HierarchyError::invalid_cage:
-        return exit_topology;
-    case subdiv::HierarchyError::too_large:
-        return exit_too_large;
-    case subdiv::HierarchyError::bad_options:
-        return exit_usage;
-    default:
-        return exit_internal;
-    }
-}
-
 int run_subdiv(const SubdivOptions& o)
 {
     Timer total;
