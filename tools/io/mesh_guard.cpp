@@ -22,11 +22,23 @@ namespace
 
 constexpr uint64_t max_count = 0xfffffffeu; // the core indexes with uint32 (invalid_index reserved)
 
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-bool is_space(char c) { return is_blank(c) || c == '\n'; }
+bool is_blank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+bool is_space(char c)
+{
+    return is_blank(c) || c == '\n';
+}
 
-std::string str(uint64_t v) { return std::to_string(v); }
-std::string str(int64_t v) { return std::to_string(v); }
+std::string str(uint64_t v)
+{
+    return std::to_string(v);
+}
+std::string str(int64_t v)
+{
+    return std::to_string(v);
+}
 
 // A token quoted for a message, shortened so that garbage cannot flood the line.
 std::string quote(std::string_view tok)
@@ -34,8 +46,7 @@ std::string quote(std::string_view tok)
     std::string out = "'";
     for (char c : tok.substr(0, 40))
         out += (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) ? '?' : c;
-    if (tok.size() > 40)
-        out += "...";
+    if (tok.size() > 40) out += "...";
     return out + "'";
 }
 
@@ -46,7 +57,10 @@ GuardResult fail(std::string message)
     return r;
 }
 
-std::string at_line(uint64_t line) { return "line " + str(line) + ": "; }
+std::string at_line(uint64_t line)
+{
+    return "line " + str(line) + ": ";
+}
 
 enum class Num : uint8_t
 {
@@ -64,14 +78,10 @@ Num parse_coord(std::string_view tok, double& out)
         tok.remove_prefix(1);
     const char* end = tok.data() + tok.size();
     auto [p, ec] = std::from_chars(tok.data(), end, out);
-    if (ec == std::errc::result_out_of_range)
-        return Num::overflow;
-    if (ec != std::errc() || p != end || tok.empty())
-        return Num::bad;
-    if (!std::isfinite(out))
-        return Num::non_finite;
-    if (std::fabs(out) > double(FLT_MAX))
-        return Num::overflow;
+    if (ec == std::errc::result_out_of_range) return Num::overflow;
+    if (ec != std::errc() || p != end || tok.empty()) return Num::bad;
+    if (!std::isfinite(out)) return Num::non_finite;
+    if (std::fabs(out) > double(FLT_MAX)) return Num::overflow;
     return Num::ok;
 }
 
@@ -79,10 +89,14 @@ std::string coord_problem(Num n, std::string_view tok)
 {
     switch (n)
     {
-    case Num::bad: return "coordinate " + quote(tok) + " is not a number";
-    case Num::non_finite: return "non-finite coordinate " + quote(tok);
-    case Num::overflow: return "coordinate " + quote(tok) + " is out of float range";
-    case Num::ok: break;
+    case Num::bad:
+        return "coordinate " + quote(tok) + " is not a number";
+    case Num::non_finite:
+        return "non-finite coordinate " + quote(tok);
+    case Num::overflow:
+        return "coordinate " + quote(tok) + " is out of float range";
+    case Num::ok:
+        break;
     }
     return {};
 }
@@ -91,12 +105,10 @@ std::string coord_problem(Num n, std::string_view tok)
 bool parse_int(std::string_view tok, int64_t& out, bool& overflow)
 {
     overflow = false;
-    if (!tok.empty() && tok[0] == '+')
-        tok.remove_prefix(1);
+    if (!tok.empty() && tok[0] == '+') tok.remove_prefix(1);
     const char* end = tok.data() + tok.size();
     auto [p, ec] = std::from_chars(tok.data(), end, out);
-    if (tok.empty() || p != end)
-        return false;
+    if (tok.empty() || p != end) return false;
     if (ec == std::errc::result_out_of_range)
     {
         overflow = true;
@@ -117,8 +129,7 @@ uint64_t line_of(std::string_view s, size_t pos)
 bool has_nul(std::string_view s, std::string& error)
 {
     size_t z = s.find('\0');
-    if (z == std::string_view::npos)
-        return false;
+    if (z == std::string_view::npos) return false;
     error = at_line(line_of(s, z)) + "binary data (a NUL byte at offset " + str(uint64_t(z)) +
             "); this is not a text file";
     return true;
@@ -135,8 +146,7 @@ struct Tokens
     {
         while (pos < s.size() && is_space(s[pos]))
         {
-            if (s[pos] == '\n')
-                ++line;
+            if (s[pos] == '\n') ++line;
             ++pos;
         }
         size_t b = pos;
@@ -148,8 +158,7 @@ struct Tokens
     bool line_rest_blank() const
     {
         for (size_t i = pos; i < s.size() && s[i] != '\n'; ++i)
-            if (!is_blank(s[i]))
-                return false;
+            if (!is_blank(s[i])) return false;
         return true;
     }
     // Number of tokens left on the current line.
@@ -160,8 +169,7 @@ struct Tokens
         {
             while (i < s.size() && is_blank(s[i]))
                 ++i;
-            if (i >= s.size() || s[i] == '\n')
-                break;
+            if (i >= s.size() || s[i] == '\n') break;
             ++n;
             while (i < s.size() && !is_space(s[i]))
                 ++i;
@@ -181,7 +189,10 @@ struct Tokens
     }
 };
 
-uint32_t clamp_line(uint64_t line) { return uint32_t(std::min<uint64_t>(line, 0xffffffffu)); }
+uint32_t clamp_line(uint64_t line)
+{
+    return uint32_t(std::min<uint64_t>(line, 0xffffffffu));
+}
 
 // Repeated vertex in a face, for formats whose reader would alter the face (OBJ). Small faces are
 // checked pairwise; large ones through a sorted copy.
@@ -201,8 +212,7 @@ bool find_repeat(const std::vector<int64_t>& v, int64_t& repeated)
     std::vector<int64_t> s = v;
     std::sort(s.begin(), s.end());
     auto it = std::adjacent_find(s.begin(), s.end());
-    if (it == s.end())
-        return false;
+    if (it == s.end()) return false;
     repeated = *it;
     return true;
 }
@@ -215,8 +225,7 @@ template <typename T> T load(const char* p, bool big_endian)
 {
     unsigned char b[sizeof(T)];
     std::memcpy(b, p, sizeof(T));
-    if (big_endian != (std::endian::native == std::endian::big))
-        std::reverse(b, b + sizeof(T));
+    if (big_endian != (std::endian::native == std::endian::big)) std::reverse(b, b + sizeof(T));
     T v;
     std::memcpy(&v, b, sizeof(T));
     return v;
@@ -236,8 +245,7 @@ template <typename T> T load(const char* p, bool big_endian)
 GuardResult guard_obj(std::string_view s)
 {
     GuardResult r;
-    if (has_nul(s, r.error))
-        return r;
+    if (has_nul(s, r.error)) return r;
 
     uint64_t nv = 0;
     uint64_t line = 0;
@@ -254,14 +262,14 @@ GuardResult guard_obj(std::string_view s)
     while (pos < s.size())
     {
         size_t end = s.find('\n', pos);
-        if (end == std::string_view::npos)
-            end = s.size();
+        if (end == std::string_view::npos) end = s.size();
         std::string_view ln = s.substr(pos, end - pos);
         pos = end + 1;
         ++line;
 
         size_t i = 0;
-        auto token = [&]() {
+        auto token = [&]()
+        {
             while (i < ln.size() && is_blank(ln[i]))
                 ++i;
             size_t b = i;
@@ -270,8 +278,7 @@ GuardResult guard_obj(std::string_view s)
             return ln.substr(b, i - b);
         };
         std::string_view kw = token();
-        if (kw.empty() || kw[0] == '#')
-            continue;
+        if (kw.empty() || kw[0] == '#') continue;
 
         if (kw == "v")
         {
@@ -286,8 +293,7 @@ GuardResult guard_obj(std::string_view s)
                 if (n != Num::ok)
                     return fail(at_line(line) + "vertex " + str(nv) + ": " + coord_problem(n, tok));
             }
-            if (nv > max_count)
-                return fail(at_line(line) + "more than " + str(max_count) + " vertices");
+            if (nv > max_count) return fail(at_line(line) + "more than " + str(max_count) + " vertices");
         }
         else if (kw == "mtllib")
         {
@@ -316,7 +322,8 @@ GuardResult guard_obj(std::string_view s)
                     for (tok = token(); !tok.empty(); tok = token())
                         if (parse_int(tok.substr(0, tok.find('/')), v, overflow))
                             return fail(at_line(line) + "number " + quote(tok) +
-                                        " after '#' in a face line (OpenMesh's OBJ reader would read it as a vertex)");
+                                        " after '#' in a face line (OpenMesh's OBJ reader would read it as a "
+                                        "vertex)");
                     break;
                 }
                 if (!parse_int(ref, v, overflow))
@@ -327,9 +334,9 @@ GuardResult guard_obj(std::string_view s)
                     v = std::numeric_limits<int64_t>::max();
                 if (v < -int64_t(std::numeric_limits<int32_t>::max()))
                     return fail(at_line(line) + "relative vertex reference " + quote(ref) +
-                                " points before the first vertex (" + str(nv) + " vertices are defined above it)");
-                if (v == 0)
-                    return fail(at_line(line) + "vertex reference 0 (OBJ indices start at 1)");
+                                " points before the first vertex (" + str(nv) +
+                                " vertices are defined above it)");
+                if (v == 0) return fail(at_line(line) + "vertex reference 0 (OBJ indices start at 1)");
                 if (v < 0)
                 {
                     int64_t resolved = int64_t(nv) + 1 + v;
@@ -353,8 +360,7 @@ GuardResult guard_obj(std::string_view s)
             if (find_repeat(face, repeated))
                 return fail(at_line(line) + "face repeats vertex " + str(repeated) +
                             " (OpenMesh's OBJ reader would silently drop the repeat)");
-            if (uint64_t(max_ref) > nv)
-                forward.push_back({line, max_ref, std::string(max_text)});
+            if (uint64_t(max_ref) > nv) forward.push_back({line, max_ref, std::string(max_text)});
             if (r.face_sizes.size() >= max_count)
                 return fail(at_line(line) + "more than " + str(max_count) + " faces");
             r.face_sizes.push_back(uint32_t(face.size()));
@@ -444,8 +450,7 @@ GuardResult guard_off(std::string_view s)
 {
     GuardResult r;
     OffHeader h;
-    if (!parse_off_keyword(s, h, r.error))
-        return r;
+    if (!parse_off_keyword(s, h, r.error)) return r;
     r.binary = h.binary;
 
     if (h.binary)
@@ -455,8 +460,7 @@ GuardResult guard_off(std::string_view s)
         if (h.color)
             return fail("binary COFF is not supported (OpenMesh's colour layout depends on options)");
         size_t p = h.body;
-        if (s.size() < p + 12)
-            return fail("binary OFF header is truncated (no vertex and face counts)");
+        if (s.size() < p + 12) return fail("binary OFF header is truncated (no vertex and face counts)");
         uint64_t nv = load<uint32_t>(s.data() + p, false);
         uint64_t nf = load<uint32_t>(s.data() + p + 4, false);
         p += 12;
@@ -468,19 +472,17 @@ GuardResult guard_off(std::string_view s)
             for (int c = 0; c < 3; ++c)
             {
                 float x = load<float>(s.data() + p + 4 * size_t(c), false);
-                if (!std::isfinite(x))
-                    return fail("vertex " + str(v) + " has a non-finite coordinate");
+                if (!std::isfinite(x)) return fail("vertex " + str(v) + " has a non-finite coordinate");
             }
         r.face_sizes.reserve(size_t(nf));
         for (uint64_t f = 0; f < nf; ++f)
         {
-            if (s.size() - p < 4)
-                return fail("file ends inside face " + str(f) + " of " + str(nf));
+            if (s.size() - p < 4) return fail("file ends inside face " + str(f) + " of " + str(nf));
             uint64_t k = load<uint32_t>(s.data() + p, false);
             p += 4;
             if (k > (s.size() - p) / 4)
-                return fail("file ends inside face " + str(f) + " of " + str(nf) + " (it declares " +
-                            str(k) + " vertices)");
+                return fail("file ends inside face " + str(f) + " of " + str(nf) + " (it declares " + str(k) +
+                            " vertices)");
             if (k < 3)
                 return fail("face " + str(f) + " has " + str(k) + " vertices (a face needs at least 3)");
             for (uint64_t j = 0; j < k; ++j, p += 4)
@@ -497,8 +499,7 @@ GuardResult guard_off(std::string_view s)
         return r;
     }
 
-    if (has_nul(s, r.error))
-        return r;
+    if (has_nul(s, r.error)) return r;
     Tokens t{s, h.body, 2};
     uint64_t counts[3] = {};
     const char* names[3] = {"vertex count", "face count", "edge count"};
@@ -507,10 +508,10 @@ GuardResult guard_off(std::string_view s)
         std::string_view tok = t.next();
         int64_t v;
         bool overflow;
-        if (tok.empty())
-            return fail(at_line(t.line) + "file ends before the " + names[c]);
+        if (tok.empty()) return fail(at_line(t.line) + "file ends before the " + names[c]);
         if (tok[0] == '#')
-            return fail(at_line(t.line) + "comment before the counts (OpenMesh's OFF reader does not skip comments)");
+            return fail(at_line(t.line) +
+                        "comment before the counts (OpenMesh's OFF reader does not skip comments)");
         if (!parse_int(tok, v, overflow) || v < 0)
             return fail(at_line(t.line) + "bad " + names[c] + " " + quote(tok));
         counts[c] = overflow ? std::numeric_limits<uint64_t>::max() : uint64_t(v);
@@ -524,10 +525,10 @@ GuardResult guard_off(std::string_view s)
     // shortest face "3 0 1 2" plus one), the message says so.
     const uint64_t rest = s.size() - std::min(s.size(), t.pos);
     const bool impossible = nv * 6 + nf * 8 > rest + 1;
-    const std::string header_note =
-        impossible ? "; the header declares " + str(nv) + " vertices and " + str(nf) + " faces, more than the " +
-                         str(rest) + " bytes after it can hold"
-                   : "";
+    const std::string header_note = impossible ? "; the header declares " + str(nv) + " vertices and " +
+                                                     str(nf) + " faces, more than the " + str(rest) +
+                                                     " bytes after it can hold"
+                                               : "";
     // No skip to the end of the counts' line: OpenMesh goes straight on with istream >>.
 
     const int per_vertex = h.normal ? 6 : 3;
@@ -537,8 +538,8 @@ GuardResult guard_off(std::string_view s)
         {
             std::string_view tok = t.next();
             if (tok.empty())
-                return fail("file ends inside vertex " + str(v) + " of " + str(nv) + " (line " + str(t.line) + ")" +
-                            header_note);
+                return fail("file ends inside vertex " + str(v) + " of " + str(nv) + " (line " + str(t.line) +
+                            ")" + header_note);
             double x;
             Num n = parse_coord(tok, x);
             if (n != Num::ok)
@@ -572,8 +573,8 @@ GuardResult guard_off(std::string_view s)
         {
             tok = t.next();
             if (tok.empty())
-                return fail("file ends inside face " + str(f) + " of " + str(nf) + " (line " + str(t.line) + ")" +
-                            header_note);
+                return fail("file ends inside face " + str(f) + " of " + str(nf) + " (line " + str(t.line) +
+                            ")" + header_note);
             int64_t idx;
             if (!parse_int(tok, idx, overflow))
                 return fail(at_line(t.line) + "face " + str(f) + ": bad vertex index " + quote(tok));
@@ -639,19 +640,27 @@ size_t ply_size(PlyType t)
     switch (t)
     {
     case PlyType::i8:
-    case PlyType::u8: return 1;
+    case PlyType::u8:
+        return 1;
     case PlyType::i16:
-    case PlyType::u16: return 2;
+    case PlyType::u16:
+        return 2;
     case PlyType::i32:
     case PlyType::u32:
-    case PlyType::f32: return 4;
-    case PlyType::f64: return 8;
-    case PlyType::none: break;
+    case PlyType::f32:
+        return 4;
+    case PlyType::f64:
+        return 8;
+    case PlyType::none:
+        break;
     }
     return 0;
 }
 
-bool ply_is_float(PlyType t) { return t == PlyType::f32 || t == PlyType::f64; }
+bool ply_is_float(PlyType t)
+{
+    return t == PlyType::f32 || t == PlyType::f64;
+}
 
 struct PlyProperty
 {
@@ -673,15 +682,24 @@ double load_ply(const char* p, PlyType t, bool be)
 {
     switch (t)
     {
-    case PlyType::i8: return double(int8_t(*p));
-    case PlyType::u8: return double(uint8_t(*p));
-    case PlyType::i16: return double(load<int16_t>(p, be));
-    case PlyType::u16: return double(load<uint16_t>(p, be));
-    case PlyType::i32: return double(load<int32_t>(p, be));
-    case PlyType::u32: return double(load<uint32_t>(p, be));
-    case PlyType::f32: return double(load<float>(p, be));
-    case PlyType::f64: return load<double>(p, be);
-    case PlyType::none: break;
+    case PlyType::i8:
+        return double(int8_t(*p));
+    case PlyType::u8:
+        return double(uint8_t(*p));
+    case PlyType::i16:
+        return double(load<int16_t>(p, be));
+    case PlyType::u16:
+        return double(load<uint16_t>(p, be));
+    case PlyType::i32:
+        return double(load<int32_t>(p, be));
+    case PlyType::u32:
+        return double(load<uint32_t>(p, be));
+    case PlyType::f32:
+        return double(load<float>(p, be));
+    case PlyType::f64:
+        return load<double>(p, be);
+    case PlyType::none:
+        break;
     }
     return 0;
 }
@@ -694,7 +712,8 @@ bool is_face_list(const PlyElement& e, const PlyProperty& p)
 
 bool is_position(const PlyElement& e, const PlyProperty& p)
 {
-    return e.name == "vertex" && p.count_type == PlyType::none && (p.name == "x" || p.name == "y" || p.name == "z");
+    return e.name == "vertex" && p.count_type == PlyType::none &&
+           (p.name == "x" || p.name == "y" || p.name == "z");
 }
 
 } // namespace
@@ -717,8 +736,7 @@ GuardResult guard_ply(std::string_view s)
     while (pos < s.size() && !ended)
     {
         size_t end = s.find('\n', pos);
-        if (end == std::string_view::npos)
-            return fail("the header has no end_header line");
+        if (end == std::string_view::npos) return fail("the header has no end_header line");
         std::string_view ln = s.substr(pos, end - pos);
         const size_t line_start = pos;
         pos = end + 1;
@@ -743,16 +761,14 @@ GuardResult guard_ply(std::string_view s)
                 last_token_end = line_start + i;
             }
         }
-        if (w.empty())
-            continue;
+        if (w.empty()) continue;
         if (w[0] == "end_header")
         {
             ended = true;
             break;
         }
         stream_pos = w[0] == "comment" ? pos : last_token_end; // comments are read with getline
-        if (w[0] == "comment")
-            continue;
+        if (w[0] == "comment") continue;
         if (w[0] == "obj_info")
         {
             // OpenMesh takes every word of an unknown line as a keyword of its own.
@@ -767,10 +783,14 @@ GuardResult guard_ply(std::string_view s)
             double version;
             if (w.size() != 3 || parse_coord(w[2], version) != Num::ok)
                 return fail(at_line(line) + "bad format line (expected 'format TYPE 1.0')");
-            if (w[1] == "ascii") format = 0;
-            else if (w[1] == "binary_little_endian") format = 1;
-            else if (w[1] == "binary_big_endian") format = 2;
-            else return fail(at_line(line) + "unknown PLY format " + quote(w[1]));
+            if (w[1] == "ascii")
+                format = 0;
+            else if (w[1] == "binary_little_endian")
+                format = 1;
+            else if (w[1] == "binary_big_endian")
+                format = 2;
+            else
+                return fail(at_line(line) + "unknown PLY format " + quote(w[1]));
         }
         else if (w[0] == "element")
         {
@@ -781,12 +801,12 @@ GuardResult guard_ply(std::string_view s)
             for (const PlyElement& e : elements)
                 if (e.name == w[1] && (e.name == "vertex" || e.name == "face"))
                     return fail(at_line(line) + "a second " + e.name + " element");
-            elements.push_back({std::string(w[1]), overflow ? std::numeric_limits<uint64_t>::max() : uint64_t(n), {}});
+            elements.push_back(
+                {std::string(w[1]), overflow ? std::numeric_limits<uint64_t>::max() : uint64_t(n), {}});
         }
         else if (w[0] == "property")
         {
-            if (elements.empty())
-                return fail(at_line(line) + "property before any element");
+            if (elements.empty()) return fail(at_line(line) + "property before any element");
             PlyProperty p;
             p.line = line;
             if (w.size() == 5 && w[1] == "list")
@@ -815,10 +835,8 @@ GuardResult guard_ply(std::string_view s)
         else
             return fail(at_line(line) + "unknown header keyword " + quote(w[0]));
     }
-    if (!ended)
-        return fail("the header has no end_header line");
-    if (format < 0)
-        return fail("the header has no format line");
+    if (!ended) return fail("the header has no end_header line");
+    if (format < 0) return fail("the header has no format line");
     r.binary = format != 0;
     const bool be = format == 2;
     if (r.binary)
@@ -835,8 +853,7 @@ GuardResult guard_ply(std::string_view s)
     // read_binary): anything it would misread is refused. It reads elements up to the face element.
     size_t last_read = elements.size();
     for (size_t i = 0; i < elements.size(); ++i)
-        if (elements[i].name == "face")
-            last_read = i + 1;
+        if (elements[i].name == "face") last_read = i + 1;
     for (size_t i = 0; i < last_read; ++i)
     {
         const PlyElement& e = elements[i];
@@ -847,23 +864,22 @@ GuardResult guard_ply(std::string_view s)
             const bool list = p.count_type != PlyType::none;
             if (e.name == "face" && list && (p.name == "vertex_indices" || p.name == "vertex_index"))
             {
-                if (k > 0)
-                    return fail(at + "comes after other face properties (OpenMesh drops those)");
-                if (ply_is_float(p.type))
-                    return fail(at + "vertex indices of a floating-point type");
+                if (k > 0) return fail(at + "comes after other face properties (OpenMesh drops those)");
+                if (ply_is_float(p.type)) return fail(at + "vertex indices of a floating-point type");
                 continue;
             }
             if (list && !(e.name == "face" && p.name == "texcoord"))
                 return fail(at + "a list OpenMesh reads as a single value");
-            if (!r.binary || list)
-                continue;
+            if (!r.binary || list) continue;
             // Binary scalars: OpenMesh converts these names to float, or colours to integers, and
             // reads nothing at all for a type it cannot convert.
             const std::string& n = p.name;
-            const bool as_float = e.name == "vertex" && (n == "x" || n == "y" || n == "z" || n == "nx" || n == "ny" ||
-                                                         n == "nz" || n == "u" || n == "v" || n == "s" || n == "t");
-            const bool colour = n == "red" || n == "green" || n == "blue" || n == "alpha" ||
-                                (e.name == "vertex" && (n == "diffuse_red" || n == "diffuse_green" || n == "diffuse_blue"));
+            const bool as_float =
+                e.name == "vertex" && (n == "x" || n == "y" || n == "z" || n == "nx" || n == "ny" ||
+                                       n == "nz" || n == "u" || n == "v" || n == "s" || n == "t");
+            const bool colour =
+                n == "red" || n == "green" || n == "blue" || n == "alpha" ||
+                (e.name == "vertex" && (n == "diffuse_red" || n == "diffuse_green" || n == "diffuse_blue"));
             if (as_float && !ply_is_float(p.type))
                 return fail(at + "an integer type in binary PLY (OpenMesh reads only float or double here)");
             if ((e.name == "vertex" || e.name == "face") && colour && p.type == PlyType::f64)
@@ -884,17 +900,15 @@ GuardResult guard_ply(std::string_view s)
             item += format == 0 ? 2 : ply_size(p.count_type == PlyType::none ? p.type : p.count_type);
         if (e.count > max_count || (e.count > 0 && item == 0 && e.count > body) ||
             (item > 0 && e.count > (body + 1) / item) || (min_bytes += e.count * item) > body + 1)
-            return fail("header declares " + str(e.count) + " " + e.name + " elements, more than the " + str(body) +
-                        " bytes after the header can hold");
-        if (e.name == "vertex")
-            nv = e.count;
+            return fail("header declares " + str(e.count) + " " + e.name + " elements, more than the " +
+                        str(body) + " bytes after the header can hold");
+        if (e.name == "vertex") nv = e.count;
         if (e.name == "face")
         {
             r.faces = e.count;
             for (const PlyProperty& p : e.props)
                 have_faces = have_faces || is_face_list(e, p);
-            if (!have_faces && e.count > 0)
-                return fail("the face element has no vertex_indices list");
+            if (!have_faces && e.count > 0) return fail("the face element has no vertex_indices list");
         }
     }
     r.vertices = nv;
@@ -917,8 +931,7 @@ GuardResult guard_ply(std::string_view s)
                         std::string_view tok = t.next();
                         int64_t k;
                         bool overflow;
-                        if (tok.empty())
-                            return fail("file ends inside " + where());
+                        if (tok.empty()) return fail("file ends inside " + where());
                         if (!parse_int(tok, k, overflow) || k < 0 || overflow)
                             return fail(where() + ": bad list count " + quote(tok));
                         if (face_list)
@@ -934,26 +947,28 @@ GuardResult guard_ply(std::string_view s)
                     for (uint64_t j = 0; j < n; ++j)
                     {
                         std::string_view tok = t.next();
-                        if (tok.empty())
-                            return fail("file ends inside " + where());
+                        if (tok.empty()) return fail("file ends inside " + where());
                         if (ply_is_float(p.type))
                         {
                             double x;
                             Num num = parse_coord(tok, x);
                             // Any float may be a coordinate; a normal beyond float range is harmless
                             // but a nan or inf anywhere fails OpenMesh's stream.
-                            if (num == Num::bad || num == Num::non_finite || (num == Num::overflow && is_position(e, p)))
-                                return fail(where() + ": property " + p.name + ": " + coord_problem(num, tok));
+                            if (num == Num::bad || num == Num::non_finite ||
+                                (num == Num::overflow && is_position(e, p)))
+                                return fail(where() + ": property " + p.name + ": " +
+                                            coord_problem(num, tok));
                         }
                         else
                         {
                             int64_t v;
                             bool overflow;
                             if (!parse_int(tok, v, overflow))
-                                return fail(where() + ": property " + p.name + ": " + quote(tok) + " is not an integer");
+                                return fail(where() + ": property " + p.name + ": " + quote(tok) +
+                                            " is not an integer");
                             if (face_list && (v < 0 || uint64_t(v) >= nv))
-                                return fail(where() + " refers to vertex " + std::string(tok) + ", but the file has " +
-                                            str(nv) + " vertices");
+                                return fail(where() + " refers to vertex " + std::string(tok) +
+                                            ", but the file has " + str(nv) + " vertices");
                         }
                     }
                 }
@@ -972,12 +987,10 @@ GuardResult guard_ply(std::string_view s)
                 if (prop.count_type != PlyType::none)
                 {
                     size_t cs = ply_size(prop.count_type);
-                    if (s.size() - p < cs)
-                        return fail("file ends inside " + where());
+                    if (s.size() - p < cs) return fail("file ends inside " + where());
                     double k = load_ply(base + p, prop.count_type, be);
                     p += cs;
-                    if (k < 0)
-                        return fail(where() + ": negative list count");
+                    if (k < 0) return fail(where() + ": negative list count");
                     n = uint64_t(k);
                     if (face_list)
                     {
@@ -988,15 +1001,14 @@ GuardResult guard_ply(std::string_view s)
                     }
                 }
                 size_t size = ply_size(prop.type);
-                if ((s.size() - p) / size < n)
-                    return fail("file ends inside " + where());
+                if ((s.size() - p) / size < n) return fail("file ends inside " + where());
                 if (face_list)
                     for (uint64_t j = 0; j < n; ++j)
                     {
                         double v = load_ply(base + p + j * size, prop.type, be);
                         if (v < 0 || v >= double(nv))
-                            return fail(where() + " refers to vertex " + str(int64_t(v)) + ", but the file has " +
-                                        str(nv) + " vertices");
+                            return fail(where() + " refers to vertex " + str(int64_t(v)) +
+                                        ", but the file has " + str(nv) + " vertices");
                     }
                 else if (is_position(e, prop))
                 {
@@ -1029,11 +1041,9 @@ GuardResult guard_stl(std::string_view s)
                 for (int c = 0; c < 9; ++c)
                 {
                     float x = load<float>(s.data() + 84 + 50 * t + 12 + 4 * uint64_t(c), false);
-                    if (!std::isfinite(x))
-                        return fail("triangle " + str(t) + " has a non-finite coordinate");
+                    if (!std::isfinite(x)) return fail("triangle " + str(t) + " has a non-finite coordinate");
                 }
-            if (n > max_count)
-                return fail("more than " + str(max_count) + " triangles");
+            if (n > max_count) return fail("more than " + str(max_count) + " triangles");
             r.vertices = 3 * n;
             r.vertices_at_most = true;
             r.faces = n;
@@ -1045,14 +1055,13 @@ GuardResult guard_stl(std::string_view s)
         ++lead;
     if (s.substr(lead, 5) != "solid")
     {
-        if (s.size() < 84)
-            return fail("not an STL file (too short for binary STL and no 'solid' keyword)");
+        if (s.size() < 84) return fail("not an STL file (too short for binary STL and no 'solid' keyword)");
         uint64_t n = load<uint32_t>(s.data() + 80, false);
-        return fail("not an STL file: binary STL declaring " + str(n) + " triangles needs " + str(84 + 50 * n) +
-                    " bytes, the file has " + str(uint64_t(s.size())) + ", and there is no 'solid' keyword");
+        return fail("not an STL file: binary STL declaring " + str(n) + " triangles needs " +
+                    str(84 + 50 * n) + " bytes, the file has " + str(uint64_t(s.size())) +
+                    ", and there is no 'solid' keyword");
     }
-    if (has_nul(s, r.error))
-        return r;
+    if (has_nul(s, r.error)) return r;
     Tokens t{s, 0, 1};
     uint64_t facets = 0, corners = 0, facet_line = 0;
     bool in_facet = false;
@@ -1060,16 +1069,14 @@ GuardResult guard_stl(std::string_view s)
     {
         if (w == "facet")
         {
-            if (in_facet)
-                return fail(at_line(t.line) + "facet inside facet (missing endfacet)");
+            if (in_facet) return fail(at_line(t.line) + "facet inside facet (missing endfacet)");
             in_facet = true;
             corners = 0;
             facet_line = t.line;
         }
         else if (w == "vertex")
         {
-            if (!in_facet)
-                return fail(at_line(t.line) + "vertex outside a facet");
+            if (!in_facet) return fail(at_line(t.line) + "vertex outside a facet");
             for (int c = 0; c < 3; ++c)
             {
                 std::string_view tok = t.next();
@@ -1093,8 +1100,7 @@ GuardResult guard_stl(std::string_view s)
     }
     if (in_facet)
         return fail("file ends inside facet " + str(facets) + " (begun on line " + str(facet_line) + ")");
-    if (facets > max_count)
-        return fail("more than " + str(max_count) + " facets");
+    if (facets > max_count) return fail("more than " + str(max_count) + " facets");
     r.vertices = 3 * facets;
     r.vertices_at_most = true;
     r.faces = facets;
@@ -1152,9 +1158,9 @@ GuardResult guard_om(std::string_view s)
 
     bool have_positions = false, have_faces = false, have_halfedges = false;
     uint64_t p = 16;
-    auto take = [&](uint64_t n) {
-        if (n > s.size() - p)
-            return false;
+    auto take = [&](uint64_t n)
+    {
+        if (n > s.size() - p) return false;
         p += n;
         return true;
     };
@@ -1168,26 +1174,35 @@ GuardResult guard_om(std::string_view s)
         auto name = [&]() { // a property name: one length byte, then the characters
             return p < s.size() && take(1 + uint64_t(static_cast<unsigned char>(s[p])));
         };
-        if (c.name && !name())
-            return fail(truncated);
-        if (c.entity == 7)
-            break; // sentinel: OpenMesh stops reading here
+        if (c.name && !name()) return fail(truncated);
+        if (c.entity == 7) break; // sentinel: OpenMesh stops reading here
         uint64_t count;
         switch (c.entity)
         {
-        case 0: count = nv; break;
-        case 1: count = 1; break;
-        case 2: count = nf; break;
-        case 4: count = ne; break;
-        case 6: count = 2 * ne; break;
-        default: return fail(where + "unknown element kind " + str(uint64_t(c.entity)));
+        case 0:
+            count = nv;
+            break;
+        case 1:
+            count = 1;
+            break;
+        case 2:
+            count = nf;
+            break;
+        case 4:
+            count = ne;
+            break;
+        case 6:
+            count = 2 * ne;
+            break;
+        default:
+            return fail(where + "unknown element kind " + str(uint64_t(c.entity)));
         }
         const uint64_t dims = c.dim + 1u;
         const uint64_t int_size = uint64_t(1) << c.bits;
         const bool float32 = c.bits == 0, float64 = c.bits == 1;
-        auto need_dims = [&](uint64_t want, const char* what) {
-            if (dims == want)
-                return std::string();
+        auto need_dims = [&](uint64_t want, const char* what)
+        {
+            if (dims == want) return std::string();
             return where + what + " with " + str(dims) + " components (OpenMesh asserts " + str(want) + ")";
         };
         std::string bad;
@@ -1197,22 +1212,17 @@ GuardResult guard_om(std::string_view s)
             const bool ready = c.entity == 1 || (c.entity == 0 && (have_positions || nv == 0)) ||
                                (c.entity == 2 && (have_faces || nf == 0)) ||
                                ((c.entity == 4 || c.entity == 6) && (have_halfedges || ne == 0));
-            if (!ready)
-                return fail(where + "custom property before its elements (OpenMesh would assert)");
-            if (custom_typed && !name())
-                return fail(truncated);
-            if (s.size() - p < 4)
-                return fail(truncated);
+            if (!ready) return fail(where + "custom property before its elements (OpenMesh would assert)");
+            if (custom_typed && !name()) return fail(truncated);
+            if (s.size() - p < 4) return fail(truncated);
             size = load<uint32_t>(s.data() + p, false);
             p += 4;
         }
         else if (c.entity == 0 && c.type == 0) // positions
         {
-            if (have_positions)
-                return fail(where + "a second position chunk");
+            if (have_positions) return fail(where + "a second position chunk");
             have_positions = true;
-            if (!float32 && !float64)
-                return fail(where + "positions of an unknown scalar size");
+            if (!float32 && !float64) return fail(where + "positions of an unknown scalar size");
             bad = need_dims(3, "positions");
             size = count * 3 * (float32 ? 4 : 8);
         }
@@ -1221,8 +1231,7 @@ GuardResult guard_om(std::string_view s)
             bad = need_dims(3, "normals");
             if (!float32 && !float64)
             {
-                if (count > 0)
-                    return fail(where + "normals of an unknown scalar size");
+                if (count > 0) return fail(where + "normals of an unknown scalar size");
             }
             else
                 size = count * 3 * (float32 ? 4 : 8);
@@ -1246,8 +1255,7 @@ GuardResult guard_om(std::string_view s)
             size = count * int_size;
         else if (c.entity == 2 && c.type == 7) // faces
         {
-            if (have_faces)
-                return fail(where + "a second face topology chunk");
+            if (have_faces) return fail(where + "a second face topology chunk");
             have_faces = true;
             if (v2)
                 size = count * int_size;
@@ -1259,21 +1267,18 @@ GuardResult guard_om(std::string_view s)
                     uint64_t k = mesh_type == 'T' ? 3 : mesh_type == 'Q' ? 4 : 0;
                     if (mesh_type == 'P')
                     {
-                        if (s.size() - p < 2)
-                            return fail(truncated);
+                        if (s.size() - p < 2) return fail(truncated);
                         k = load<uint16_t>(s.data() + p, false);
                         p += 2;
                     }
-                    if (!take(k * int_size))
-                        return fail(truncated);
+                    if (!take(k * int_size)) return fail(truncated);
                 }
                 size = 0;
             }
         }
         else if (c.entity == 6 && c.type == 7) // halfedges: next, to-vertex, face for both halves
         {
-            if (have_halfedges)
-                return fail(where + "a second halfedge topology chunk");
+            if (have_halfedges) return fail(where + "a second halfedge topology chunk");
             have_halfedges = true;
             size = ne * 6 * int_size;
         }
@@ -1283,17 +1288,12 @@ GuardResult guard_om(std::string_view s)
             const uint64_t scalar = c.is_float ? (uint64_t(1) << c.bits) : (uint64_t(4) << c.bits);
             size = count * dims * scalar;
         }
-        if (!bad.empty())
-            return fail(bad);
-        if (!take(size))
-            return fail(truncated);
+        if (!bad.empty()) return fail(bad);
+        if (!take(size)) return fail(truncated);
     }
-    if (!have_positions && nv > 0)
-        return fail("no vertex positions in the OM file");
-    if (!have_faces && nf > 0)
-        return fail("no face topology in the OM file");
-    if (v2 && nf > 0 && !have_halfedges)
-        return fail("no halfedge topology in the OM file");
+    if (!have_positions && nv > 0) return fail("no vertex positions in the OM file");
+    if (!have_faces && nf > 0) return fail("no face topology in the OM file");
+    if (v2 && nf > 0 && !have_halfedges) return fail("no halfedge topology in the OM file");
     return r;
 }
 
@@ -1301,11 +1301,16 @@ GuardResult guard(MeshFormat format, std::string_view bytes)
 {
     switch (format)
     {
-    case MeshFormat::obj: return guard_obj(bytes);
-    case MeshFormat::off: return guard_off(bytes);
-    case MeshFormat::ply: return guard_ply(bytes);
-    case MeshFormat::stl: return guard_stl(bytes);
-    case MeshFormat::om: return guard_om(bytes);
+    case MeshFormat::obj:
+        return guard_obj(bytes);
+    case MeshFormat::off:
+        return guard_off(bytes);
+    case MeshFormat::ply:
+        return guard_ply(bytes);
+    case MeshFormat::stl:
+        return guard_stl(bytes);
+    case MeshFormat::om:
+        return guard_om(bytes);
     }
     return fail("unknown format");
 }

@@ -27,13 +27,13 @@ enum class MeshFormat : uint8_t
 
 struct GuardResult
 {
-    std::string error;              // non-empty: refuse the file (the message, without "FILE: ")
-    uint64_t vertices = 0;          // vertex count OpenMesh must deliver
-    bool vertices_at_most = false;  // STL: OpenMesh merges equal corners; vertices is a bound
-    uint64_t faces = 0;             // face count OpenMesh must deliver
+    std::string error;                // non-empty: refuse the file (the message, without "FILE: ")
+    uint64_t vertices = 0;            // vertex count OpenMesh must deliver
+    bool vertices_at_most = false;    // STL: OpenMesh merges equal corners; vertices is a bound
+    uint64_t faces = 0;               // face count OpenMesh must deliver
     std::vector<uint32_t> face_sizes; // per face as the file states it; empty: not known (STL, OM)
     std::vector<uint32_t> face_lines; // per face its 1-based line (text formats); may be empty
-    bool binary = false;            // the file is in a binary variant of its format
+    bool binary = false;              // the file is in a binary variant of its format
     // Other files OpenMesh will open on its own (OBJ "mtllib", as written): the reader checks them
     // before OpenMesh does, since a name like ../../dev/zero would have it read forever.
     struct Reference

@@ -38,7 +38,10 @@ using detail::MeshFormat;
 
 constexpr uint64_t max_count = 0xfffffffeu;
 
-std::string str(uint64_t v) { return std::to_string(v); }
+std::string str(uint64_t v)
+{
+    return std::to_string(v);
+}
 
 // ---------------------------------------------------------------------------------------------
 // The importer: records exactly what OpenMesh's reader hands over, judges nothing on the way
@@ -51,20 +54,20 @@ class RawImporter;
 // those properties by the importer's element counts and is thrown away with them.
 class PropertySink final : public om::BaseKernel
 {
-public:
+  public:
     explicit PropertySink(const RawImporter& owner) : owner_(owner) {}
     size_t n_vertices() const override;
     size_t n_halfedges() const override;
     size_t n_edges() const override;
     size_t n_faces() const override;
 
-private:
+  private:
     const RawImporter& owner_;
 };
 
 class RawImporter final : public om::IO::BaseImporter
 {
-public:
+  public:
     // cap bounds every element count (the file size): a reader gone astray cannot exhaust memory.
     explicit RawImporter(uint64_t cap) : cap_(cap), sink_(*this) {}
 
@@ -163,8 +166,7 @@ public:
     }
     void set_next(om::HalfedgeHandle h, om::HalfedgeHandle next) override
     {
-        if (h.idx() >= 0 && size_t(h.idx()) < he_next.size())
-            he_next[size_t(h.idx())] = next.idx();
+        if (h.idx() >= 0 && size_t(h.idx()) < he_next.size()) he_next[size_t(h.idx())] = next.idx();
     }
 
     // --- everything else: attributes hamstrip does not use ---
@@ -207,7 +209,7 @@ public:
     size_t n_faces() const override { return face_count(); }
     size_t n_edges() const override { return he_from.size() / 2; }
 
-private:
+  private:
     om::VertexHandle push_vertex(double x, double y, double z)
     {
         if (vertex_count() >= cap_)
@@ -225,10 +227,22 @@ private:
     PropertySink sink_;
 };
 
-size_t PropertySink::n_vertices() const { return owner_.vertex_count(); }
-size_t PropertySink::n_halfedges() const { return owner_.he_from.size(); }
-size_t PropertySink::n_edges() const { return owner_.he_from.size() / 2; }
-size_t PropertySink::n_faces() const { return owner_.face_count(); }
+size_t PropertySink::n_vertices() const
+{
+    return owner_.vertex_count();
+}
+size_t PropertySink::n_halfedges() const
+{
+    return owner_.he_from.size();
+}
+size_t PropertySink::n_edges() const
+{
+    return owner_.he_from.size() / 2;
+}
+size_t PropertySink::n_faces() const
+{
+    return owner_.face_count();
+}
 
 // OpenMesh reports through its omerr/omlog/omout streams, by default to the console. They are
 // connected once, for good, to taps of ours: while a read is in progress a tap keeps the text
@@ -237,11 +251,11 @@ size_t PropertySink::n_faces() const { return owner_.face_count(); }
 // never frees a disconnected target.)
 class LogTap final : public std::streambuf
 {
-public:
+  public:
     std::vector<std::ostream*> consoles;
     std::string* capture = nullptr;
 
-protected:
+  protected:
     int_type overflow(int_type c) override
     {
         if (!traits_type::eq_int_type(c, traits_type::eof()))
@@ -256,8 +270,7 @@ protected:
         if (capture)
         {
             constexpr size_t cap = 4096;
-            if (capture->size() < cap)
-                capture->append(text, std::min(size_t(n), cap - capture->size()));
+            if (capture->size() < cap) capture->append(text, std::min(size_t(n), cap - capture->size()));
         }
         else
             for (std::ostream* o : consoles)
@@ -268,7 +281,7 @@ protected:
 
 class LogCapture
 {
-public:
+  public:
     LogCapture()
     {
         static Taps* taps = install(); // never destroyed: OpenMesh's streams may write at exit
@@ -298,13 +311,12 @@ public:
         {
             while (!line.empty() && (line.back() == ' ' || line.back() == '\r'))
                 line.pop_back();
-            if (!line.empty())
-                return line;
+            if (!line.empty()) return line;
         }
         return {};
     }
 
-private:
+  private:
     struct Taps
     {
         LogTap buf[3];
@@ -316,8 +328,7 @@ private:
         for (size_t i = 0; i < 3; ++i)
         {
             for (std::ostream* console : {&std::cerr, &std::clog, &std::cout})
-                if (stream(i).disconnect(*console))
-                    t->buf[i].consoles.push_back(console);
+                if (stream(i).disconnect(*console)) t->buf[i].consoles.push_back(console);
             stream(i).connect(t->out[i]);
         }
         return t;
@@ -331,16 +342,21 @@ private:
 bool format_of(const std::string& filename, MeshFormat& format, std::string& ext)
 {
     ext = std::filesystem::path(filename).extension().string();
-    if (!ext.empty())
-        ext.erase(0, 1);
+    if (!ext.empty()) ext.erase(0, 1);
     for (char& c : ext)
         c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == "obj") format = MeshFormat::obj;
-    else if (ext == "off") format = MeshFormat::off;
-    else if (ext == "ply") format = MeshFormat::ply;
-    else if (ext == "stl") format = MeshFormat::stl;
-    else if (ext == "om") format = MeshFormat::om;
-    else return false;
+    if (ext == "obj")
+        format = MeshFormat::obj;
+    else if (ext == "off")
+        format = MeshFormat::off;
+    else if (ext == "ply")
+        format = MeshFormat::ply;
+    else if (ext == "stl")
+        format = MeshFormat::stl;
+    else if (ext == "om")
+        format = MeshFormat::om;
+    else
+        return false;
     return true;
 }
 
@@ -354,7 +370,9 @@ bool slurp(const std::string& filename, std::string& bytes, std::string& error)
         error = std::string("cannot open for reading (") + std::strerror(errno) + ")";
         return false;
     }
-    struct stat st{};
+    struct stat st
+    {
+    };
     if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode))
     {
         std::fclose(f);
@@ -368,7 +386,8 @@ bool slurp(const std::string& filename, std::string& bytes, std::string& error)
     std::fclose(f);
     if (bad || got != bytes.size())
     {
-        error = bad ? std::string("read error (") + std::strerror(err) + ")" : "the file changed size while being read";
+        error = bad ? std::string("read error (") + std::strerror(err) + ")"
+                    : "the file changed size while being read";
         return false;
     }
     return true;
@@ -377,8 +396,7 @@ bool slurp(const std::string& filename, std::string& bytes, std::string& error)
 // Points a message at a face: its line in a text file, else its number.
 std::string face_place(const GuardResult& g, size_t f)
 {
-    if (f < g.face_lines.size())
-        return "line " + str(g.face_lines[f]) + ": face";
+    if (f < g.face_lines.size()) return "line " + str(g.face_lines[f]) + ": face";
     return "face " + str(f);
 }
 
@@ -387,8 +405,7 @@ std::string check_result(MeshFormat format, const GuardResult& g, const RawImpor
 {
     const uint64_t nv = imp.vertex_count(), nf = imp.face_count();
     const bool one_based = format == MeshFormat::obj;
-    if (imp.overflow)
-        return "OpenMesh delivered more elements than the file can hold";
+    if (imp.overflow) return "OpenMesh delivered more elements than the file can hold";
     if (g.vertices_at_most ? nv > g.vertices : nv != g.vertices)
         return "OpenMesh read " + str(nv) + " vertices, but the file has " + str(g.vertices);
     const size_t known = std::min<size_t>(g.face_sizes.size(), imp.face_sizes.size());
@@ -399,10 +416,8 @@ std::string check_result(MeshFormat format, const GuardResult& g, const RawImpor
     if (nf != g.faces)
         return "OpenMesh read " + str(nf) + " faces, but the file has " + str(g.faces) +
                (nf < g.faces ? " (refusing a silently dropped face)" : "");
-    if (nf == 0)
-        return "no faces (nothing to read as a mesh)";
-    if (nv > max_count || imp.indices.size() > 0xffffffffu)
-        return "too large for 32-bit indices";
+    if (nf == 0) return "no faces (nothing to read as a mesh)";
+    if (nv > max_count || imp.indices.size() > 0xffffffffu) return "too large for 32-bit indices";
     for (size_t v = 0; v < nv; ++v)
         for (size_t c = 0; c < 3; ++c)
             if (!std::isfinite(imp.positions[3 * v + c]))
@@ -411,7 +426,8 @@ std::string check_result(MeshFormat format, const GuardResult& g, const RawImpor
     for (size_t f = 0; f < imp.face_sizes.size(); ++f)
     {
         if (imp.face_sizes[f] < 3)
-            return face_place(g, f) + " has " + str(imp.face_sizes[f]) + " vertices (a face needs at least 3)";
+            return face_place(g, f) + " has " + str(imp.face_sizes[f]) +
+                   " vertices (a face needs at least 3)";
         for (uint32_t j = 0; j < imp.face_sizes[f]; ++j, ++k)
             if (imp.indices[k] >= nv)
             {
@@ -432,7 +448,8 @@ std::mutex& openmesh_mutex()
 // Names the readers so that a static OpenMesh build registers them too (IOInstances.hh idea).
 void register_readers()
 {
-    static const bool registered = [] {
+    static const bool registered = []
+    {
         om::IO::OBJReader();
         om::IO::OFFReader();
         om::IO::PLYReader();
@@ -446,7 +463,8 @@ void register_readers()
 ReadResult read_mesh_impl(const std::string& filename)
 {
     ReadResult out;
-    auto failed = [&](const std::string& problem) {
+    auto failed = [&](const std::string& problem)
+    {
         out.ok = false;
         out.message = filename + ": " + problem;
         out.mesh = {};
@@ -461,26 +479,22 @@ ReadResult read_mesh_impl(const std::string& filename)
             return failed("cannot access (" + ec.message() + ")");
         return failed("no such file");
     }
-    if (std::filesystem::is_directory(st))
-        return failed("is a directory, not a mesh file");
-    if (!std::filesystem::is_regular_file(st))
-        return failed("not a regular file");
+    if (std::filesystem::is_directory(st)) return failed("is a directory, not a mesh file");
+    if (!std::filesystem::is_regular_file(st)) return failed("not a regular file");
 
     MeshFormat format{};
     std::string ext;
     if (!format_of(filename, format, ext))
-        return failed(ext.empty() ? "no file extension (expected .obj, .off, .ply, .stl or .om)"
-                                  : "unknown extension '." + ext + "' (expected .obj, .off, .ply, .stl or .om)");
+        return failed(ext.empty()
+                          ? "no file extension (expected .obj, .off, .ply, .stl or .om)"
+                          : "unknown extension '." + ext + "' (expected .obj, .off, .ply, .stl or .om)");
 
     std::string bytes, error;
-    if (!slurp(filename, bytes, error))
-        return failed(error);
-    if (bytes.empty())
-        return failed("empty file");
+    if (!slurp(filename, bytes, error)) return failed(error);
+    if (bytes.empty()) return failed("empty file");
 
     GuardResult g = detail::guard(format, bytes);
-    if (!g.error.empty())
-        return failed(g.error);
+    if (!g.error.empty()) return failed(g.error);
     for (const GuardResult::Reference& ref : g.references)
     {
         // OpenMesh opens the OBJ's directory (up to the last '/') + the name, and reads it to the
@@ -505,8 +519,7 @@ ReadResult read_mesh_impl(const std::string& filename)
         register_readers();
         LogCapture capture;
         om::IO::Options options; // Default: positions and faces only
-        if (format == MeshFormat::stl && g.binary)
-            options += om::IO::Options::Binary;
+        if (format == MeshFormat::stl && g.binary) options += om::IO::Options::Binary;
         try
         {
             read_ok = om::IO::IOManager().read(filename, imp, options);
@@ -516,18 +529,15 @@ ReadResult read_mesh_impl(const std::string& filename)
             read_ok = false;
             log = std::string("exception: ") + e.what();
         }
-        if (log.empty())
-            log = capture.first_line();
+        if (log.empty()) log = capture.first_line();
     }
     if (!read_ok)
         return failed("OpenMesh could not read it" + (log.empty() ? std::string() : " (" + log + ")"));
 
     std::string halfedge_error = imp.resolve_halfedge_faces();
-    if (!halfedge_error.empty())
-        return failed(halfedge_error);
+    if (!halfedge_error.empty()) return failed(halfedge_error);
     std::string problem = check_result(format, g, imp);
-    if (!problem.empty())
-        return failed(problem);
+    if (!problem.empty()) return failed(problem);
 
     out.ok = true;
     out.mesh.positions = std::move(imp.positions);

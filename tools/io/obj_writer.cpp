@@ -14,7 +14,7 @@ namespace
 // string or streams without holding the whole text.
 template <typename Sink> class Emitter
 {
-public:
+  public:
     explicit Emitter(Sink& sink) : sink_(sink) { block_.reserve(block_size + 256); }
     ~Emitter() = default;
     Emitter(const Emitter&) = delete;
@@ -46,17 +46,15 @@ public:
     }
     void flush()
     {
-        if (!block_.empty())
-            sink_(block_);
+        if (!block_.empty()) sink_(block_);
         block_.clear();
     }
 
-private:
+  private:
     static constexpr size_t block_size = size_t(1) << 20;
     void spill()
     {
-        if (block_.size() >= block_size)
-            flush();
+        if (block_.size() >= block_size) flush();
     }
     Sink& sink_;
     std::string block_;
@@ -87,7 +85,8 @@ void emit_obj(Sink& sink, std::span<const double> positions, std::span<const uin
         e.end_line();
     }
     size_t k = 0;
-    auto face = [&](uint32_t n) {
+    auto face = [&](uint32_t n)
+    {
         e.ch('f');
         for (uint32_t j = 0; j < n; ++j)
         {

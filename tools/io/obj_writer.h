@@ -23,7 +23,8 @@ namespace hamstrip::io
 // comment, when given, is written first as "# " lines (one per line of comment).
 // Preconditions (asserted): positions.size() % 3 == 0, the sizes add up to indices.size().
 std::string obj_text(std::span<const double> positions, std::span<const uint32_t> face_sizes,
-                     std::span<const uint32_t> indices, uint32_t fixed_size = 0, std::string_view comment = {});
+                     std::span<const uint32_t> indices, uint32_t fixed_size = 0,
+                     std::string_view comment = {});
 
 std::string obj_text(const PolyMesh& mesh, std::string_view comment = {});
 

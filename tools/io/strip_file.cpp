@@ -22,7 +22,10 @@ void append_number(std::string& out, uint64_t v)
     out.append(buf, r.ptr);
 }
 
-bool is_blank(char c) { return c == ' ' || c == '\t'; }
+bool is_blank(char c)
+{
+    return c == ' ' || c == '\t';
+}
 
 // One line of the text, split into its keyword and the rest.
 struct Line
@@ -32,22 +35,19 @@ struct Line
 
 class Parser
 {
-public:
+  public:
     explicit Parser(std::string_view text) : text_(text) {}
 
     // The next line; false at the end of the text.
     bool next(Line& l)
     {
-        if (pos_ >= text_.size())
-            return false;
+        if (pos_ >= text_.size()) return false;
         size_t end = text_.find('\n', pos_);
-        if (end == std::string_view::npos)
-            end = text_.size();
+        if (end == std::string_view::npos) end = text_.size();
         std::string_view s = text_.substr(pos_, end - pos_);
         pos_ = end + 1;
         ++line_;
-        if (!s.empty() && s.back() == '\r')
-            s.remove_suffix(1);
+        if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
         size_t k = 0;
         while (k < s.size() && !is_blank(s[k]))
             ++k;
@@ -68,10 +68,10 @@ public:
     bool number_line(std::string_view keyword, uint64_t max, uint64_t& value, std::string& error)
     {
         Line l;
-        if (!next(l))
-            return fail(error, "file ends before the '" + std::string(keyword) + "' line");
+        if (!next(l)) return fail(error, "file ends before the '" + std::string(keyword) + "' line");
         if (l.keyword != keyword)
-            return fail(error, "expected '" + std::string(keyword) + "', found '" + printable(l.keyword) + "'");
+            return fail(error,
+                        "expected '" + std::string(keyword) + "', found '" + printable(l.keyword) + "'");
         std::string_view v = trim(l.rest);
         auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), value);
         if (v.empty() || p != v.data() + v.size() || ec != std::errc() || value > max)
@@ -84,10 +84,10 @@ public:
                     std::string& error)
     {
         Line l;
-        if (!next(l))
-            return fail(error, "file ends before the '" + std::string(keyword) + "' line");
+        if (!next(l)) return fail(error, "file ends before the '" + std::string(keyword) + "' line");
         if (l.keyword != keyword)
-            return fail(error, "expected '" + std::string(keyword) + "', found '" + printable(l.keyword) + "'");
+            return fail(error,
+                        "expected '" + std::string(keyword) + "', found '" + printable(l.keyword) + "'");
         // Each index takes at least two characters, so the line bounds the allocation whatever
         // the declared count; a count the line cannot hold then fails on the comparison below.
         const size_t room = (l.rest.size() + 1) / 2;
@@ -99,8 +99,7 @@ public:
         {
             while (p < end && is_blank(*p))
                 ++p;
-            if (p == end)
-                break;
+            if (p == end) break;
             uint64_t v = 0;
             auto [q, ec] = std::from_chars(p, end, v);
             if (q == p || (q < end && !is_blank(*q)))
@@ -112,15 +111,15 @@ public:
                                        printable(std::string_view(p, size_t(t - p))) + "' is not an index");
             }
             if (ec != std::errc() || v >= bound)
-                return fail(error, std::string(keyword) + " entry " + std::to_string(out.size()) + ": index " +
-                                       printable(std::string_view(p, size_t(q - p))) + " out of range (" +
-                                       std::to_string(bound) + " vertices)");
+                return fail(error, std::string(keyword) + " entry " + std::to_string(out.size()) +
+                                       ": index " + printable(std::string_view(p, size_t(q - p))) +
+                                       " out of range (" + std::to_string(bound) + " vertices)");
             out.push_back(uint32_t(v));
             p = q;
         }
         if (expected >= 0 && out.size() != uint64_t(expected))
-            return fail(error, std::string(keyword) + " has " + std::to_string(out.size()) + " indices, expected " +
-                                   std::to_string(expected));
+            return fail(error, std::string(keyword) + " has " + std::to_string(out.size()) +
+                                   " indices, expected " + std::to_string(expected));
         return true;
     }
 
@@ -138,12 +137,11 @@ public:
         std::string out;
         for (char c : s.substr(0, 40))
             out += (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) ? '?' : c;
-        if (s.size() > 40)
-            out += "...";
+        if (s.size() > 40) out += "...";
         return out;
     }
 
-private:
+  private:
     std::string_view text_;
     size_t pos_ = 0;
     uint64_t line_ = 0;
@@ -190,43 +188,38 @@ bool parse_into(std::string_view text, StripFile& out, std::string& error)
 {
     Parser p(text);
     Line l;
-    if (!p.next(l))
-        return p.fail(error, "empty file, expected 'hamstrip-strip 1'");
+    if (!p.next(l)) return p.fail(error, "empty file, expected 'hamstrip-strip 1'");
     if (l.keyword != "hamstrip-strip")
-        return p.fail(error, "not a .strip file (expected 'hamstrip-strip 1', found '" + Parser::printable(l.keyword) + "')");
+        return p.fail(error, "not a .strip file (expected 'hamstrip-strip 1', found '" +
+                                 Parser::printable(l.keyword) + "')");
     if (Parser::trim(l.rest) != "1")
-        return p.fail(error, "unsupported .strip version '" + Parser::printable(Parser::trim(l.rest)) + "' (this reader knows 1)");
+        return p.fail(error, "unsupported .strip version '" + Parser::printable(Parser::trim(l.rest)) +
+                                 "' (this reader knows 1)");
 
     uint64_t v = 0, t = 0, closed = 0;
-    if (!p.number_line("vertices", 0xffffffffu, v, error))
-        return false;
-    if (!p.number_line("triangles", 0xfffffffdu, t, error))
-        return false;
-    if (t == 0)
-        return p.fail(error, "a strip has at least one triangle");
-    if (!p.number_line("closed", 1, closed, error))
-        return false;
-    if (!p.index_line("generalized", int64_t(t + 2), v, out.generalized, error))
-        return false;
+    if (!p.number_line("vertices", 0xffffffffu, v, error)) return false;
+    if (!p.number_line("triangles", 0xfffffffdu, t, error)) return false;
+    if (t == 0) return p.fail(error, "a strip has at least one triangle");
+    if (!p.number_line("closed", 1, closed, error)) return false;
+    if (!p.index_line("generalized", int64_t(t + 2), v, out.generalized, error)) return false;
 
-    if (!p.next(l))
-        return p.fail(error, "file ends before the 'swaps' line");
+    if (!p.next(l)) return p.fail(error, "file ends before the 'swaps' line");
     if (l.keyword != "swaps")
         return p.fail(error, "expected 'swaps', found '" + Parser::printable(l.keyword) + "'");
     std::string_view bits = Parser::trim(l.rest);
     if (bits.size() != t - 1)
-        return p.fail(error, "swaps has " + std::to_string(bits.size()) + " bits, expected " + std::to_string(t - 1));
+        return p.fail(error, "swaps has " + std::to_string(bits.size()) + " bits, expected " +
+                                 std::to_string(t - 1));
     out.swaps.resize(bits.size());
     for (size_t i = 0; i < bits.size(); ++i)
     {
         if (bits[i] != '0' && bits[i] != '1')
-            return p.fail(error, "swap " + std::to_string(i + 1) + " is '" + Parser::printable(bits.substr(i, 1)) +
-                                     "', not 0 or 1");
+            return p.fail(error, "swap " + std::to_string(i + 1) + " is '" +
+                                     Parser::printable(bits.substr(i, 1)) + "', not 0 or 1");
         out.swaps[i] = uint8_t(bits[i] - '0');
     }
 
-    if (!p.index_line("gl", -1, v, out.gl, error))
-        return false;
+    if (!p.index_line("gl", -1, v, out.gl, error)) return false;
     while (p.next(l))
         if (!l.keyword.empty() || !Parser::trim(l.rest).empty())
             return p.fail(error, "unexpected text after the 'gl' line");
@@ -260,13 +253,16 @@ bool read_strip_file(const std::string& path, StripFile& out, std::string& error
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f)
     {
-        error = path + ": " + (errno == ENOENT ? std::string("no such file") : std::string("cannot open (") + std::strerror(errno) + ")");
+        error = path + ": " +
+                (errno == ENOENT ? std::string("no such file")
+                                 : std::string("cannot open (") + std::strerror(errno) + ")");
         return false;
     }
     std::string text;
-    struct stat st{};
-    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode))
-        text.reserve(size_t(st.st_size));
+    struct stat st
+    {
+    };
+    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode)) text.reserve(size_t(st.st_size));
     char buf[1 << 16];
     size_t n;
     while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
