@@ -40,6 +40,11 @@ macro(hamstrip_python_defer_tests what)
                             [[${Python3_EXECUTABLE}]])")
 endmacro()
 
+# tools/python/bench/overhead.py sets hamstrip.strip() against this program (built on request).
+add_executable(hamstrip_core_stages EXCLUDE_FROM_ALL bench/core_stages.cpp ${PROJECT_SOURCE_DIR}/tools/cli/heap_policy.cpp)
+target_include_directories(hamstrip_core_stages PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
+target_link_libraries(hamstrip_core_stages PRIVATE hamstrip::core)
+
 # A module built with ASan or libFuzzer's instrumentation cannot be loaded into an uninstrumented
 # interpreter, so the sanitizer and fuzzer builds leave it out altogether.
 if(HAMSTRIP_SANITIZE OR HAMSTRIP_BUILD_FUZZERS)
@@ -51,32 +56,36 @@ find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
 if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
-set(HAMSTRIP_PYTHON_DEFAULT OFF)
-if(Python3_FOUND AND pybind11_FOUND)
-  set(HAMSTRIP_PYTHON_DEFAULT ON)
+# The option is cached only once its prerequisites are there, so that installing pybind11 later
+# turns the module on at the next configure instead of leaving a stale OFF behind.
+if(DEFINED HAMSTRIP_BUILD_PYTHON AND NOT HAMSTRIP_BUILD_PYTHON)
+  message(STATUS "hamstrip: Python module not built (HAMSTRIP_BUILD_PYTHON=OFF)")
+  return()
 endif()
-option(HAMSTRIP_BUILD_PYTHON "Build the hamstrip Python module (pybind11)" ${HAMSTRIP_PYTHON_DEFAULT})
-if(NOT HAMSTRIP_BUILD_PYTHON OR NOT HAMSTRIP_PYTHON_DEFAULT)
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   if(HAMSTRIP_BUILD_PYTHON)
     message(FATAL_ERROR "HAMSTRIP_BUILD_PYTHON is ON but Python 3 (${HAMSTRIP_PYTHON_EXECUTABLE}) or pybind11 "
                         "was not found: run scripts/setup.sh (pybind11-dev python3-dev python3-numpy python3-pytest)")
   endif()
-  message(WARNING "hamstrip: Python module not built (HAMSTRIP_BUILD_PYTHON=OFF; Python 3 found: ${Python3_FOUND}, "
-                  "pybind11 found: ${pybind11_FOUND}); scripts/setup.sh installs what it needs")
-  if(HAMSTRIP_BUILD_TESTS AND NOT HAMSTRIP_PYTHON_DEFAULT)
+  message(WARNING "hamstrip: Python module not built: Python 3 with its headers (${HAMSTRIP_PYTHON_EXECUTABLE}) "
+                  "or pybind11 not found; scripts/setup.sh installs them")
+  if(HAMSTRIP_BUILD_TESTS)
     # Not silent: ctest lists this one as disabled instead of passing without the module's tests.
     hamstrip_python_defer_tests(missing)
   endif()
   return()
 endif()
+option(HAMSTRIP_BUILD_PYTHON "Build the hamstrip Python module (pybind11)" ON)
 
 # The static libraries go into a shared object, so their code must be position independent.
 set_target_properties(hamstrip_core hamstrip_subdiv hamstrip_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # hamstrip/_hamstrip.*.so beside a copy of hamstrip/__init__.py: the build folder is importable.
 file(GLOB HAMSTRIP_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-# strip_report.cpp is the CLI's JSON statistics, compiled in so that .stats has its keys and values.
-pybind11_add_module(hamstrip_python MODULE ${HAMSTRIP_PYTHON_SOURCES} ${PROJECT_SOURCE_DIR}/tools/cli/strip_report.cpp)
+# Two pieces of the CLI compiled in: its JSON statistics (strip_report.cpp), so that .stats has
+# their keys and values, and its heap policy (heap_policy.cpp) for hamstrip.keep_freed_memory().
+pybind11_add_module(hamstrip_python MODULE ${HAMSTRIP_PYTHON_SOURCES} ${PROJECT_SOURCE_DIR}/tools/cli/strip_report.cpp
+                    ${PROJECT_SOURCE_DIR}/tools/cli/heap_policy.cpp)
 set_target_properties(hamstrip_python PROPERTIES OUTPUT_NAME _hamstrip
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hamstrip)
 target_include_directories(hamstrip_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)

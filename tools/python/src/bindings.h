@@ -101,13 +101,20 @@ inline nlohmann::json from_python(py::handle object)
     return nlohmann::json::parse(text.cast<std::string>());
 }
 
+inline void check_cache_size(uint32_t k, uint32_t most)
+{
+    if (k < 1 || k > most)
+        throw py::value_error("cache size " + std::to_string(k) + " is not in [1, " + std::to_string(most) +
+                              "]");
+}
+
 inline double ms_since(std::chrono::steady_clock::time_point t)
 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
-void register_strip(py::module_& m);  // Strip, strip, verify, fifo_acmr
-void register_levels(py::module_& m); // Level, levels
-void register_files(py::module_& m);  // read_mesh, write_gltf
+void register_strip(py::module_& m);  // Strip, strip, _verify, fifo_acmr
+void register_levels(py::module_& m); // Level, _levels
+void register_files(py::module_& m);  // read_mesh, _write_gltf
 
 } // namespace hamstrip::python

@@ -48,49 +48,33 @@ nlohmann::json level_row(const subdiv::StripLevel& l, const subdiv::LevelStrip& 
     return j;
 }
 
-// `fine`: "hier", "all", "hier,fresh" (as --fine takes them) or a sequence of names.
-std::vector<FineStrategy> parse_fine(py::handle fine)
+std::vector<FineStrategy> parse_fine(const std::vector<std::string>& names)
 {
-    const py::list names = py::isinstance<py::str>(fine) ? py::list(fine.attr("split")(","))
-                                                         : py::list(py::reinterpret_borrow<py::object>(fine));
-    std::vector<FineStrategy> out;
-    for (py::handle h : names)
-    {
-        const std::string name = h.cast<std::string>();
-        FineStrategy s;
-        if (name == "all") return {fine_strategies().begin(), fine_strategies().end()};
-        if (!parse_fine_strategy(name, s))
-            throw py::value_error("fine strategy '" + name +
+    std::vector<FineStrategy> out(names.size());
+    for (size_t i = 0; i < names.size(); ++i)
+        if (!parse_fine_strategy(names[i], out[i]))
+            throw py::value_error("fine strategy '" + names[i] +
                                   "': unknown (parallel, orthogonal, hier, fresh, native, all)");
-        if (std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
-    }
     return out;
 }
 
-struct Levels
+void raise_if_failed(const subdiv::StripHierarchy& h)
 {
-    subdiv::StripHierarchy hierarchy;
-
-    void raise_if_failed() const
-    {
-        if (hierarchy.error() == subdiv::HierarchyError::internal)
-            throw std::runtime_error("internal error: " + hierarchy.message());
-        if (!hierarchy.ok()) throw py::value_error(hierarchy.message());
-    }
-};
+    if (h.error() == subdiv::HierarchyError::internal)
+        throw std::runtime_error("internal error: " + h.message());
+    if (!h.ok()) throw py::value_error(h.message());
+}
 
 // The level next() built. The hierarchy refines the next level from its mesh and bits: they are
 // copied, but moved out on the last level, as the strips and limit positions always are.
-void take_level(subdiv::StripHierarchy& h, LevelResult& out,
+void take_level(subdiv::StripLevel& l, bool last, LevelResult& out,
                 std::vector<std::unique_ptr<StripResult>>& strips)
 {
-    subdiv::StripLevel& l = h.level();
-    const bool last = l.level == h.options().levels;
     out.level = l.level;
     out.mesh = last ? std::move(l.mesh) : l.mesh;
     out.limit_positions = std::move(l.limit_positions);
-    out.quads = std::all_of(out.mesh.face_sizes.begin(), out.mesh.face_sizes.end(),
-                            [](uint32_t n) { return n == 4; });
+    const std::vector<uint32_t>& sizes = out.mesh.face_sizes;
+    out.quads = std::all_of(sizes.begin(), sizes.end(), [](uint32_t n) { return n == 4; });
     for (subdiv::LevelStrip& s : l.strips)
     {
         StripResult& r = *strips.emplace_back(std::make_unique<StripResult>());
@@ -102,54 +86,49 @@ void take_level(subdiv::StripHierarchy& h, LevelResult& out,
     }
 }
 
-py::object next_level(Levels& it)
+// The next level, or None after the last.
+py::object next_level(subdiv::StripHierarchy& h)
 {
     auto out = std::make_unique<LevelResult>();
     std::vector<std::unique_ptr<StripResult>> strips;
     bool more = false;
     {
         py::gil_scoped_release free_the_interpreter;
-        more = it.hierarchy.next();
-        if (more) take_level(it.hierarchy, *out, strips);
+        more = h.next();
+        if (more) take_level(h.level(), h.level().level == h.options().levels, *out, strips);
     }
-    it.raise_if_failed();
-    if (!more) throw py::stop_iteration();
+    raise_if_failed(h);
+    if (!more) return py::none();
     for (std::unique_ptr<StripResult>& r : strips)
     {
-        const std::string name = r->chosen.name;
-        out->strips[py::str(name)] = py::cast(std::move(r));
+        const py::str name(r->chosen.name); // before the cast, which moves r (evaluated first)
+        out->strips[name] = py::cast(std::move(r));
     }
     return py::cast(std::move(out));
 }
 
-std::unique_ptr<Levels> make_levels(py::handle vertices, py::handle faces, uint32_t levels, py::handle fine,
-                                    bool limit, uint32_t cache_size, bool verify, uint64_t max_faces,
-                                    bool allow_non_manifold)
+std::unique_ptr<subdiv::StripHierarchy> make_levels(py::handle vertices, py::handle faces, uint32_t levels,
+                                                    const std::vector<std::string>& fine, bool limit,
+                                                    uint32_t cache_size, bool verify, uint64_t max_faces,
+                                                    bool allow_non_manifold)
 {
-    if (cache_size < 1 || cache_size > 4096)
-        throw py::value_error("cache size " + std::to_string(cache_size) + " is not in [1, 4096]");
-    const subdiv::HierarchyOptions o{.levels = levels,
-                                     .strategies = parse_fine(fine),
-                                     .cache_size = cache_size,
-                                     .verify = verify,
-                                     .limit_positions = limit,
-                                     .max_faces = max_faces,
-                                     .allow_non_manifold = allow_non_manifold};
+    check_cache_size(cache_size, 4096); // the CLI's --cache-size range
+    subdiv::HierarchyOptions o;
+    o.levels = levels, o.strategies = parse_fine(fine), o.cache_size = cache_size, o.verify = verify;
+    o.limit_positions = limit, o.max_faces = max_faces, o.allow_non_manifold = allow_non_manifold;
     PolyMesh cage;
     cage.positions = positions_in(vertices);
     const Faces f = faces_in(faces, cage.num_vertices());
     cage.indices.assign(f.indices.values.begin(), f.indices.values.end());
-    if (f.quads)
-        cage.face_sizes.assign(f.indices.values.size() / 4, 4);
-    else
-        cage.face_sizes.assign(f.face_sizes.values.begin(), f.face_sizes.values.end());
-    std::unique_ptr<Levels> it;
+    cage.face_sizes.assign(f.face_sizes.values.begin(), f.face_sizes.values.end());
+    if (f.quads) cage.face_sizes.assign(f.indices.values.size() / 4, 4);
+    std::unique_ptr<subdiv::StripHierarchy> h;
     {
         py::gil_scoped_release free_the_interpreter; // the cage's validation
-        it.reset(new Levels{subdiv::StripHierarchy(std::move(cage), o)});
+        h = std::make_unique<subdiv::StripHierarchy>(std::move(cage), o);
     }
-    it->raise_if_failed();
-    return it;
+    raise_if_failed(*h);
+    return h;
 }
 
 } // namespace
@@ -178,13 +157,13 @@ void register_levels(py::module_& m)
         // A copy of the dict, so that what write_gltf reads stays whole.
         .def_property_readonly("strips", [](const L& l) { return py::dict(l.strips); });
 
-    py::class_<Levels>(m, "Levels", "The iterator hamstrip.levels() returns: one Level per next().")
-        .def("__iter__", [](py::handle self) { return self; })
-        .def("__next__", &next_level);
-    m.def("levels", &make_levels, py::arg("vertices"), py::arg("faces"), py::arg("levels") = 4,
-          py::arg("fine") = "hier", py::arg("limit") = false, py::kw_only(), py::arg("cache_size") = 16,
-          py::arg("verify") = false, py::arg("max_faces") = 50'000'000, py::arg("allow_non_manifold") = false,
-          "The levels 0..levels of a cage, one at a time, each with one strip per fine strategy.");
+    // hamstrip.levels (in __init__.py) iterates next() until it returns None.
+    py::class_<subdiv::StripHierarchy>(m, "_Levels").def("next", &next_level);
+    m.def("_levels", &make_levels);
+    py::list fine;
+    for (FineStrategy s : fine_strategies())
+        fine.append(fine_strategy_name(s));
+    m.attr("fine_strategies") = fine;
 }
 
 } // namespace hamstrip::python

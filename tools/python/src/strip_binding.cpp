@@ -2,6 +2,8 @@
 // of a closed quad mesh through the core, its arrays handed out as read-only numpy views.
 #include "bindings.h"
 
+#include <heap_policy.h>
+
 #include <pybind11/stl.h>
 
 namespace hamstrip::python
@@ -17,15 +19,14 @@ const nlohmann::json& StripResult::statistics()
     add_diagonal_statistics(*mesh, chosen);
     times.analysis = ms_since(t);
     times.total = times.connectivity + times.analysis + times.split + times.strip;
-    const StrategyResult& c = chosen;
     stats = {{"input", nullptr},
              {"mesh", cli::mesh_json(report)},
              {"diagonals", // cmd_strip.cpp's diagonals_json
-              {{"components", c.components},
-               {"min_flip_set", c.min_flip_set},
-               {"flip_candidates", c.flip_candidates},
-               {"fell_back", c.fell_back}}},
-             {"strip", cli::strip_json(cli::summarize(strip, c.split, c.name))},
+              {{"components", chosen.components},
+               {"min_flip_set", chosen.min_flip_set},
+               {"flip_candidates", chosen.flip_candidates},
+               {"fell_back", chosen.fell_back}}},
+             {"strip", cli::strip_json(cli::summarize(strip, chosen.split, chosen.name))},
              {"time_ms", cli::times_json(times)}};
     mesh.reset();
     return stats;
@@ -35,13 +36,6 @@ namespace
 {
 
 using Clock = std::chrono::steady_clock;
-
-void check_cache_size(uint32_t k, uint32_t most)
-{
-    if (k < 1 || k > most)
-        throw py::value_error("cache size " + std::to_string(k) + " is not in [1, " + std::to_string(most) +
-                              "]");
-}
 
 std::unique_ptr<StripResult> make_strip(py::handle faces, const std::string& strategy, uint32_t cache_size,
                                         uint64_t seed, std::optional<uint32_t> num_vertices,
@@ -81,29 +75,14 @@ std::unique_ptr<StripResult> make_strip(py::handle faces, const std::string& str
     return r;
 }
 
-// verify()'s strip: a Strip, or a (generalized, swaps[, gl]) tuple of arrays.
-std::string verify(py::handle faces, py::handle strip, std::optional<uint32_t> num_vertices)
+// hamstrip.verify (in __init__.py) takes a Strip or a (generalized, swaps[, gl]) tuple apart.
+std::string verify(py::handle faces, py::handle generalized, py::handle swaps, py::handle gl,
+                   std::optional<uint32_t> num_vertices)
 {
-    Indices generalized, gl;
-    py::array_t<uint8_t, py::array::c_style | py::array::forcecast> swaps;
-    std::span<const uint8_t> s;
-    if (py::isinstance<StripResult>(strip))
-    {
-        const Strip& st = strip.cast<const StripResult&>().strip;
-        generalized.values = st.generalized, gl.values = st.gl, s = st.swaps;
-        num_vertices = num_vertices.value_or(st.num_vertices);
-    }
-    else if (py::isinstance<py::tuple>(strip) && (py::len(strip) == 2 || py::len(strip) == 3))
-    {
-        const auto t = py::reinterpret_borrow<py::tuple>(strip);
-        generalized = indices_in(t[0], "generalized");
-        swaps = decltype(swaps)::ensure(t[1]);
-        if (!swaps) throw py::type_error("swaps must be an array of 0/1 or booleans");
-        s = {swaps.data(), size_t(swaps.size())};
-        if (t.size() == 3) gl = indices_in(t[2], "gl");
-    }
-    else
-        throw py::type_error("strip must be a hamstrip.Strip or a (generalized, swaps[, gl]) tuple");
+    const Indices g = indices_in(generalized, "generalized"),
+                  l = gl.is_none() ? Indices{} : indices_in(gl, "gl");
+    const auto s = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>::ensure(swaps);
+    if (!s) throw py::type_error("swaps must be an array of 0/1 or booleans");
     const Faces f = faces_in(faces, num_vertices);
     QuadMesh mesh;
     Diagnostic d;
@@ -111,7 +90,7 @@ std::string verify(py::handle faces, py::handle strip, std::optional<uint32_t> n
     {
         py::gil_scoped_release free_the_interpreter;
         d = f.build(mesh);
-        if (d.ok()) problem = verify_strip(mesh, generalized.values, s, gl.values, true);
+        if (d.ok()) problem = verify_strip(mesh, g.values, {s.data(), size_t(s.size())}, l.values, true);
     }
     if (!d.ok()) throw py::value_error(d.message());
     return problem;
@@ -155,9 +134,11 @@ void register_strip(py::module_& m)
           py::arg("seed") = 1, py::kw_only(), py::arg("num_vertices") = py::none(),
           py::arg("traversal") = "spiral",
           "One closed Hamiltonian strip of a closed, connected, manifold quad mesh.");
-    m.def("verify", &verify, py::arg("faces"), py::arg("strip"), py::kw_only(),
-          py::arg("num_vertices") = py::none(),
-          "'' when the strip is a valid single cover of the faces' triangulation, else the reason.");
+    m.def("_verify", &verify);
+    m.attr("strategies") = strategy_names();
+    m.def("keep_freed_memory", &cli::keep_freed_memory,
+          "From now on this process keeps the memory it frees (glibc), as the CLI does: on a large mesh new "
+          "pages can cost more than the strip. It holds for the process's lifetime; RSS stays at its peak.");
     m.def(
         "fifo_acmr",
         [](py::handle triangles, uint32_t k, std::optional<uint32_t> num_vertices)

@@ -63,11 +63,14 @@ def test_level_arrays_are_read_only_views_of_the_level():
     np.testing.assert_array_equal(got[0].vertices, vertices)
 
 
-def test_read_mesh_gives_new_writable_arrays():
+def test_read_mesh_gives_read_only_views_of_what_it_read():
     vertices, faces = hamstrip.read_mesh(MODELS / "cage_cube.obj")
     assert vertices.shape == (8, 3) and faces.shape == (6, 4) and faces.dtype == np.uint32
-    assert vertices.flags.writeable and faces.flags.writeable
-    faces[0, 0] = faces[0, 0]  # writable: nothing else sees these arrays
+    assert not vertices.flags.writeable and not faces.flags.writeable
+    assert vertices.base is faces.base  # one owner: the reader's mesh
+    sizes, indices = hamstrip.read_mesh(MODELS / "cage_pentagonal_prism.obj")[1]
+    assert sorted(sizes.tolist()) == [4] * 5 + [5] * 2
+    assert indices.shape == (sum(sizes),) and indices.base is sizes.base
 
 
 def test_the_strip_lets_other_threads_run():
