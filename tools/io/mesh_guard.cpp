@@ -1,11 +1,14 @@
 // Pre-scan of mesh files before OpenMesh reads them (see mesh_guard.h and mesh_reader.h).
 //
-// Each guard mirrors how OpenMesh 9.0 consumes its format (line-based OBJ, token-based ASCII OFF
-// and PLY, fixed records in the binary variants) so that "the guard accepts" means "OpenMesh will
-// read exactly this". The walks are bounded by the bytes present, never by a declared count, so a
-// header claiming a billion elements costs nothing; nothing is allocated per element except the
-// per-face size and line that the reader compares with OpenMesh's result.
+// Each guard mirrors how OpenMesh 9.0 consumes its format (token-based ASCII OFF and PLY, fixed
+// records in the binary variants) so that "the guard accepts" means "OpenMesh will read exactly
+// this". OBJ no longer goes through OpenMesh: obj_reader.cpp reads it in one pass. The walks are bounded by
+// the bytes present, never by a declared count, so a header claiming a billion elements costs nothing;
+// nothing is allocated per element except the per-face size and line that the reader compares with OpenMesh's
+// result.
 #include "mesh_guard.h"
+
+#include "text_scan.h"
 
 #include <algorithm>
 #include <bit>
@@ -22,117 +25,11 @@ namespace
 
 constexpr uint64_t max_count = 0xfffffffeu; // the core indexes with uint32 (invalid_index reserved)
 
-bool is_blank(char c)
-{
-    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
-}
-bool is_space(char c)
-{
-    return is_blank(c) || c == '\n';
-}
-
-std::string str(uint64_t v)
-{
-    return std::to_string(v);
-}
-std::string str(int64_t v)
-{
-    return std::to_string(v);
-}
-
-// A token quoted for a message, shortened so that garbage cannot flood the line.
-std::string quote(std::string_view tok)
-{
-    std::string out = "'";
-    for (char c : tok.substr(0, 40))
-        out += (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) ? '?' : c;
-    if (tok.size() > 40) out += "...";
-    return out + "'";
-}
-
 GuardResult fail(std::string message)
 {
     GuardResult r;
     r.error = std::move(message);
     return r;
-}
-
-std::string at_line(uint64_t line)
-{
-    return "line " + str(line) + ": ";
-}
-
-enum class Num : uint8_t
-{
-    ok,
-    bad,
-    non_finite,
-    overflow,
-};
-
-// A whole token as a coordinate. OpenMesh parses with istream and stores a float, so a value
-// beyond float range would silently become infinite: that is refused like inf and nan.
-Num parse_coord(std::string_view tok, double& out)
-{
-    if (!tok.empty() && tok[0] == '+') // istream accepts a '+' sign, from_chars does not
-        tok.remove_prefix(1);
-    const char* end = tok.data() + tok.size();
-    auto [p, ec] = std::from_chars(tok.data(), end, out);
-    if (ec == std::errc::result_out_of_range) return Num::overflow;
-    if (ec != std::errc() || p != end || tok.empty()) return Num::bad;
-    if (!std::isfinite(out)) return Num::non_finite;
-    if (std::fabs(out) > double(FLT_MAX)) return Num::overflow;
-    return Num::ok;
-}
-
-std::string coord_problem(Num n, std::string_view tok)
-{
-    switch (n)
-    {
-    case Num::bad:
-        return "coordinate " + quote(tok) + " is not a number";
-    case Num::non_finite:
-        return "non-finite coordinate " + quote(tok);
-    case Num::overflow:
-        return "coordinate " + quote(tok) + " is out of float range";
-    case Num::ok:
-        break;
-    }
-    return {};
-}
-
-// A whole token as a decimal integer. overflow is set (and out saturated) beyond int64.
-bool parse_int(std::string_view tok, int64_t& out, bool& overflow)
-{
-    overflow = false;
-    if (!tok.empty() && tok[0] == '+') tok.remove_prefix(1);
-    const char* end = tok.data() + tok.size();
-    auto [p, ec] = std::from_chars(tok.data(), end, out);
-    if (tok.empty() || p != end) return false;
-    if (ec == std::errc::result_out_of_range)
-    {
-        overflow = true;
-        out = tok[0] == '-' ? std::numeric_limits<int64_t>::min() : std::numeric_limits<int64_t>::max();
-        return true;
-    }
-    return ec == std::errc();
-}
-
-// The 1-based line holding byte offset pos (error paths only).
-uint64_t line_of(std::string_view s, size_t pos)
-{
-    return 1 + uint64_t(std::count(s.begin(), s.begin() + std::ptrdiff_t(std::min(pos, s.size())), '\n'));
-}
-
-// Text formats must not hold NUL bytes: a binary file renamed .obj is refused up front instead of
-// being read as a mesh with no faces.
-bool has_nul(std::string_view s, std::string& error)
-{
-    size_t z = s.find('\0');
-    if (z == std::string_view::npos) return false;
-    error = at_line(line_of(s, z)) + "binary data (a NUL byte at offset " + str(uint64_t(z)) +
-            "); this is not a text file";
-    return true;
 }
 
 // Whitespace-separated tokens across lines, as istream >> reads them, with the line of each.
@@ -194,29 +91,6 @@ uint32_t clamp_line(uint64_t line)
     return uint32_t(std::min<uint64_t>(line, 0xffffffffu));
 }
 
-// Repeated vertex in a face, for formats whose reader would alter the face (OBJ). Small faces are
-// checked pairwise; large ones through a sorted copy.
-bool find_repeat(const std::vector<int64_t>& v, int64_t& repeated)
-{
-    if (v.size() <= 16)
-    {
-        for (size_t i = 0; i < v.size(); ++i)
-            for (size_t j = i + 1; j < v.size(); ++j)
-                if (v[i] == v[j])
-                {
-                    repeated = v[i];
-                    return true;
-                }
-        return false;
-    }
-    std::vector<int64_t> s = v;
-    std::sort(s.begin(), s.end());
-    auto it = std::adjacent_find(s.begin(), s.end());
-    if (it == s.end()) return false;
-    repeated = *it;
-    return true;
-}
-
 // ---------------------------------------------------------------------------------------------
 // Binary reading helpers
 // ---------------------------------------------------------------------------------------------
@@ -232,149 +106,6 @@ template <typename T> T load(const char* p, bool big_endian)
 }
 
 } // namespace
-
-// ---------------------------------------------------------------------------------------------
-// OBJ: line-based. OpenMesh reads "v" lines in a first pass (a line whose x y z do not parse is
-// dropped, shifting every later index), then "f" lines: a vertex reference that does not parse is
-// dropped from its face, negative references are relative to the "v" lines above, repeated
-// vertices are removed and faces left with fewer than 3 vertices vanish. All of that is silent, so
-// here every "v" line must hold 3 finite float coordinates and every reference must be a valid
-// integer naming a distinct vertex.
-// ---------------------------------------------------------------------------------------------
-
-GuardResult guard_obj(std::string_view s)
-{
-    GuardResult r;
-    if (has_nul(s, r.error)) return r;
-
-    uint64_t nv = 0;
-    uint64_t line = 0;
-    std::vector<int64_t> face;
-    struct Forward
-    {
-        uint64_t line;
-        int64_t value;
-        std::string text; // the reference as written
-    };
-    std::vector<Forward> forward; // faces referring past the vertices defined so far
-
-    size_t pos = 0;
-    while (pos < s.size())
-    {
-        size_t end = s.find('\n', pos);
-        if (end == std::string_view::npos) end = s.size();
-        std::string_view ln = s.substr(pos, end - pos);
-        pos = end + 1;
-        ++line;
-
-        size_t i = 0;
-        auto token = [&]()
-        {
-            while (i < ln.size() && is_blank(ln[i]))
-                ++i;
-            size_t b = i;
-            while (i < ln.size() && !is_blank(ln[i]))
-                ++i;
-            return ln.substr(b, i - b);
-        };
-        std::string_view kw = token();
-        if (kw.empty() || kw[0] == '#') continue;
-
-        if (kw == "v")
-        {
-            ++nv;
-            for (int c = 0; c < 3; ++c)
-            {
-                std::string_view tok = token();
-                if (tok.empty() || tok[0] == '#')
-                    return fail(at_line(line) + "vertex " + str(nv) + " has fewer than 3 coordinates");
-                double x;
-                Num n = parse_coord(tok, x);
-                if (n != Num::ok)
-                    return fail(at_line(line) + "vertex " + str(nv) + ": " + coord_problem(n, tok));
-            }
-            if (nv > max_count) return fail(at_line(line) + "more than " + str(max_count) + " vertices");
-        }
-        else if (kw == "mtllib")
-        {
-            // OpenMesh takes the rest of the line, trimmed, as one file name.
-            std::string_view name = ln.substr(i);
-            while (!name.empty() && is_blank(name.front()))
-                name.remove_prefix(1);
-            while (!name.empty() && is_blank(name.back()))
-                name.remove_suffix(1);
-            r.references.push_back({line, std::string(name)});
-        }
-        else if (kw == "f")
-        {
-            face.clear();
-            int64_t max_ref = 0;
-            std::string_view max_text;
-            for (std::string_view tok = token(); !tok.empty(); tok = token())
-            {
-                std::string_view ref = tok.substr(0, tok.find('/'));
-                int64_t v;
-                bool overflow;
-                if (tok[0] == '#')
-                {
-                    // OpenMesh skips tokens that are not numbers but would still take a number
-                    // after the '#' as a vertex: only a comment without numbers is harmless.
-                    for (tok = token(); !tok.empty(); tok = token())
-                        if (parse_int(tok.substr(0, tok.find('/')), v, overflow))
-                            return fail(at_line(line) + "number " + quote(tok) +
-                                        " after '#' in a face line (OpenMesh's OBJ reader would read it as a "
-                                        "vertex)");
-                    break;
-                }
-                if (!parse_int(ref, v, overflow))
-                    return fail(at_line(line) + "bad vertex reference " + quote(tok));
-                // Beyond int32 OpenMesh's istream parse fails and drops the reference silently. Such
-                // an index is beyond any vertex count OpenMesh can hold: report it against the count.
-                if (overflow || v > int64_t(std::numeric_limits<int32_t>::max()))
-                    v = std::numeric_limits<int64_t>::max();
-                if (v < -int64_t(std::numeric_limits<int32_t>::max()))
-                    return fail(at_line(line) + "relative vertex reference " + quote(ref) +
-                                " points before the first vertex (" + str(nv) +
-                                " vertices are defined above it)");
-                if (v == 0) return fail(at_line(line) + "vertex reference 0 (OBJ indices start at 1)");
-                if (v < 0)
-                {
-                    int64_t resolved = int64_t(nv) + 1 + v;
-                    if (resolved < 1)
-                        return fail(at_line(line) + "relative vertex reference " + str(v) +
-                                    " points before the first vertex (" + str(nv) +
-                                    " vertices are defined above it)");
-                    v = resolved;
-                }
-                if (v > max_ref)
-                {
-                    max_ref = v;
-                    max_text = ref;
-                }
-                face.push_back(v == std::numeric_limits<int64_t>::max() ? -int64_t(face.size()) - 1 : v);
-            }
-            if (face.size() < 3)
-                return fail(at_line(line) + "face with " + str(uint64_t(face.size())) +
-                            (face.size() == 1 ? " vertex" : " vertices") + " (a face needs at least 3)");
-            int64_t repeated;
-            if (find_repeat(face, repeated))
-                return fail(at_line(line) + "face repeats vertex " + str(repeated) +
-                            " (OpenMesh's OBJ reader would silently drop the repeat)");
-            if (uint64_t(max_ref) > nv) forward.push_back({line, max_ref, std::string(max_text)});
-            if (r.face_sizes.size() >= max_count)
-                return fail(at_line(line) + "more than " + str(max_count) + " faces");
-            r.face_sizes.push_back(uint32_t(face.size()));
-            r.face_lines.push_back(clamp_line(line));
-        }
-    }
-    for (const Forward& f : forward)
-        if (uint64_t(f.value) > nv)
-            return fail(at_line(f.line) + "face refers to vertex " + f.text + ", but the file has " +
-                        str(nv) + (nv == 1 ? " vertex" : " vertices"));
-    r.vertices = nv;
-    r.faces = r.face_sizes.size();
-    return r;
-}
 
 // ---------------------------------------------------------------------------------------------
 // OFF: OpenMesh takes the first line as the keyword ([ST][C][N][4][n]OFF [BINARY]) and reads the
@@ -1302,7 +1033,7 @@ GuardResult guard(MeshFormat format, std::string_view bytes)
     switch (format)
     {
     case MeshFormat::obj:
-        return guard_obj(bytes);
+        break; // read in one pass by obj_reader.cpp, not through OpenMesh
     case MeshFormat::off:
         return guard_off(bytes);
     case MeshFormat::ply:

@@ -1,4 +1,5 @@
-// Pre-scan of mesh files before OpenMesh reads them: bounds, malformed elements, expected counts.
+// Pre-scan of OFF, PLY, STL and OM files before OpenMesh reads them: bounds, malformed elements,
+// expected counts.
 //
 // OpenMesh 9.0's readers trust their input (see mesh_reader.h for what they do with bad files),
 // so each guard walks the file bytes once, the way OpenMesh will consume them, without building
@@ -34,22 +35,14 @@ struct GuardResult
     std::vector<uint32_t> face_sizes; // per face as the file states it; empty: not known (STL, OM)
     std::vector<uint32_t> face_lines; // per face its 1-based line (text formats); may be empty
     bool binary = false;              // the file is in a binary variant of its format
-    // Other files OpenMesh will open on its own (OBJ "mtllib", as written): the reader checks them
-    // before OpenMesh does, since a name like ../../dev/zero would have it read forever.
-    struct Reference
-    {
-        uint64_t line;
-        std::string name;
-    };
-    std::vector<Reference> references;
 };
 
-GuardResult guard_obj(std::string_view bytes);
 GuardResult guard_off(std::string_view bytes);
 GuardResult guard_ply(std::string_view bytes);
 GuardResult guard_stl(std::string_view bytes);
 GuardResult guard_om(std::string_view bytes);
 
+// The guard of a format OpenMesh reads; MeshFormat::obj is not one (obj_reader.h reads it).
 GuardResult guard(MeshFormat format, std::string_view bytes);
 
 } // namespace hamstrip::io::detail

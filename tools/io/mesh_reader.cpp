@@ -1,15 +1,17 @@
-// Mesh file reader: OpenMesh's readers behind a pre-scan guard and a raw importer of our own.
+// Mesh file reader: the one-pass OBJ reader, and OpenMesh's readers behind a pre-scan guard and a
+// raw importer of our own for the other formats.
 //
 // Flow: file checks (exists, regular, readable, non-empty, known extension) -> the whole file in
-// memory -> the format's guard (mesh_guard.cpp) -> OpenMesh::IO::IOManager().read with RawImporter
-// -> the importer's result compared with the guard's counts. OpenMesh names appear only in
-// tools/io/.
+// memory -> OBJ: read_obj (obj_reader.cpp), done; others: the format's guard (mesh_guard.cpp) ->
+// OpenMesh::IO::IOManager().read with RawImporter -> the importer's result compared with the
+// guard's counts. OpenMesh names appear only in tools/io/.
 #include "mesh_reader.h"
 
+#include "big_buffers.h"
 #include "mesh_guard.h"
+#include "obj_reader.h"
 
 #include <OpenMesh/Core/IO/IOManager.hh>
-#include <OpenMesh/Core/IO/reader/OBJReader.hh>
 #include <OpenMesh/Core/IO/reader/OFFReader.hh>
 #include <OpenMesh/Core/IO/reader/OMReader.hh>
 #include <OpenMesh/Core/IO/reader/PLYReader.hh>
@@ -19,13 +21,11 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <sstream>
-#include <sys/stat.h>
 
 namespace hamstrip::io
 {
@@ -360,39 +360,6 @@ bool format_of(const std::string& filename, MeshFormat& format, std::string& ext
     return true;
 }
 
-// Reads the whole file. The size comes from the open descriptor, so the bytes checked by the
-// guard and the size bound are of the same file.
-bool slurp(const std::string& filename, std::string& bytes, std::string& error)
-{
-    std::FILE* f = std::fopen(filename.c_str(), "rb");
-    if (!f)
-    {
-        error = std::string("cannot open for reading (") + std::strerror(errno) + ")";
-        return false;
-    }
-    struct stat st
-    {
-    };
-    if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode))
-    {
-        std::fclose(f);
-        error = "not a regular file";
-        return false;
-    }
-    bytes.resize(size_t(st.st_size));
-    size_t got = bytes.empty() ? 0 : std::fread(bytes.data(), 1, bytes.size(), f);
-    bool bad = std::ferror(f) != 0;
-    int err = errno;
-    std::fclose(f);
-    if (bad || got != bytes.size())
-    {
-        error = bad ? std::string("read error (") + std::strerror(err) + ")"
-                    : "the file changed size while being read";
-        return false;
-    }
-    return true;
-}
-
 // Points a message at a face: its line in a text file, else its number.
 std::string face_place(const GuardResult& g, size_t f)
 {
@@ -401,10 +368,9 @@ std::string face_place(const GuardResult& g, size_t f)
 }
 
 // Compares OpenMesh's result with the guard's and checks what the core relies on.
-std::string check_result(MeshFormat format, const GuardResult& g, const RawImporter& imp)
+std::string check_result(const GuardResult& g, const RawImporter& imp)
 {
     const uint64_t nv = imp.vertex_count(), nf = imp.face_count();
-    const bool one_based = format == MeshFormat::obj;
     if (imp.overflow) return "OpenMesh delivered more elements than the file can hold";
     if (g.vertices_at_most ? nv > g.vertices : nv != g.vertices)
         return "OpenMesh read " + str(nv) + " vertices, but the file has " + str(g.vertices);
@@ -421,7 +387,7 @@ std::string check_result(MeshFormat format, const GuardResult& g, const RawImpor
     for (size_t v = 0; v < nv; ++v)
         for (size_t c = 0; c < 3; ++c)
             if (!std::isfinite(imp.positions[3 * v + c]))
-                return "vertex " + str(v + (one_based ? 1 : 0)) + " has a non-finite coordinate";
+                return "vertex " + str(v) + " has a non-finite coordinate";
     size_t k = 0;
     for (size_t f = 0; f < imp.face_sizes.size(); ++f)
     {
@@ -432,8 +398,8 @@ std::string check_result(MeshFormat format, const GuardResult& g, const RawImpor
             if (imp.indices[k] >= nv)
             {
                 int64_t idx = int64_t(int32_t(imp.indices[k])); // negative handles were stored as >= 2^31
-                return face_place(g, f) + " refers to vertex " + std::to_string(idx + (one_based ? 1 : 0)) +
-                       ", but the file has " + str(nv) + " vertices";
+                return face_place(g, f) + " refers to vertex " + std::to_string(idx) + ", but the file has " +
+                       str(nv) + " vertices";
             }
     }
     return {};
@@ -450,7 +416,6 @@ void register_readers()
 {
     static const bool registered = []
     {
-        om::IO::OBJReader();
         om::IO::OFFReader();
         om::IO::PLYReader();
         om::IO::STLReader();
@@ -468,6 +433,8 @@ ReadResult read_mesh_impl(const std::string& filename)
         out.ok = false;
         out.message = filename + ": " + problem;
         out.mesh = {};
+        out.uvs.clear();
+        out.uv_indices.clear();
         return out;
     };
 
@@ -489,28 +456,43 @@ ReadResult read_mesh_impl(const std::string& filename)
                           ? "no file extension (expected .obj, .off, .ply, .stl or .om)"
                           : "unknown extension '." + ext + "' (expected .obj, .off, .ply, .stl or .om)");
 
-    std::string bytes, error;
-    if (!slurp(filename, bytes, error)) return failed(error);
-    if (bytes.empty()) return failed("empty file");
+    detail::FileBytes bytes;
+    std::string error;
+    if (!detail::read_file_bytes(filename, bytes, error)) return failed(error);
+    if (bytes.size == 0) return failed("empty file");
 
-    GuardResult g = detail::guard(format, bytes);
-    if (!g.error.empty()) return failed(g.error);
-    for (const GuardResult::Reference& ref : g.references)
+    if (format == MeshFormat::obj)
     {
-        // OpenMesh opens the OBJ's directory (up to the last '/') + the name, and reads it to the
-        // end: anything but a regular file (a device, a FIFO, a directory) is refused here.
-        const std::string target = filename.substr(0, filename.rfind('/') + 1) + ref.name;
-        std::error_code rec;
-        const auto rs = std::filesystem::status(target, rec);
-        if (!rec && std::filesystem::exists(rs) && !std::filesystem::is_regular_file(rs))
-            return failed("line " + str(ref.line) + ": mtllib '" + ref.name +
-                          "' is not a regular file (OpenMesh would read it as a material library)");
+        detail::ObjData obj;
+        error = detail::read_obj(bytes.view(), obj);
+        bytes.release();
+        if (!error.empty()) return failed(error);
+        for (const detail::ObjData::Reference& ref : obj.references)
+        {
+            // The OBJ's directory (up to the last '/') + the name, as material readers resolve it.
+            // Nothing here opens it, but a name that leads to a device, a FIFO or a directory
+            // (../../dev/zero never ends) is refused, so that no later reader of the materials
+            // follows it.
+            const std::string target = filename.substr(0, filename.rfind('/') + 1) + ref.name;
+            std::error_code rec;
+            const auto rs = std::filesystem::status(target, rec);
+            if (!rec && std::filesystem::exists(rs) && !std::filesystem::is_regular_file(rs))
+                return failed("line " + str(ref.line) + ": mtllib '" + ref.name +
+                              "' is not a regular file (a material library must be one)");
+        }
+        out.ok = true;
+        out.mesh = std::move(obj.mesh);
+        out.uvs = std::move(obj.uvs);
+        out.uv_indices = std::move(obj.uv_indices);
+        return out;
     }
 
-    RawImporter imp(uint64_t(bytes.size()) + 16);
+    GuardResult g = detail::guard(format, bytes.view());
+    if (!g.error.empty()) return failed(g.error);
+
+    RawImporter imp(uint64_t(bytes.size) + 16);
     imp.reserve_for(g.vertices, g.faces);
-    bytes.clear();
-    bytes.shrink_to_fit();
+    bytes.release();
 
     bool read_ok;
     std::string log;
@@ -536,7 +518,7 @@ ReadResult read_mesh_impl(const std::string& filename)
 
     std::string halfedge_error = imp.resolve_halfedge_faces();
     if (!halfedge_error.empty()) return failed(halfedge_error);
-    std::string problem = check_result(format, g, imp);
+    std::string problem = check_result(g, imp);
     if (!problem.empty()) return failed(problem);
 
     out.ok = true;

@@ -1,4 +1,4 @@
-// The .strip text format (see strip_file.h): writer with std::to_chars, strict line parser.
+// The .strip text format (see strip_file.h): writer into TextWriter blocks, strict line parser.
 #include "strip_file.h"
 
 #include <algorithm>
@@ -14,13 +14,6 @@ namespace hamstrip::io
 {
 namespace
 {
-
-void append_number(std::string& out, uint64_t v)
-{
-    char buf[24];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    out.append(buf, r.ptr);
-}
 
 bool is_blank(char c)
 {
@@ -149,36 +142,85 @@ class Parser
 
 } // namespace
 
-std::string format_strip(const StripFile& s)
+namespace
+{
+
+using detail::max_uint_chars;
+using detail::put_text;
+using detail::put_uint;
+using detail::TextWriter;
+
+// A line "KEYWORD i_0 i_1 ...": the keyword, then " i" per index.
+void emit_indices(TextWriter& w, std::string_view keyword, std::span<const uint32_t> v)
+{
+    w.text(keyword);
+    constexpr size_t per_room = 1024;
+    for (size_t i = 0; i < v.size(); i += per_room)
+    {
+        const size_t n = std::min(per_room, v.size() - i);
+        char* p = w.room(n * (1 + max_uint_chars));
+        for (size_t j = i; j < i + n; ++j)
+        {
+            *p++ = ' ';
+            p = put_uint(p, v[j]);
+        }
+        w.done(p);
+    }
+}
+
+bool emit_strip(TextWriter& w, const StripView& s)
 {
     assert(s.generalized.size() >= 3 && s.swaps.size() + 3 == s.generalized.size());
-    const uint64_t t = s.generalized.size() - 2;
+    char* p = w.room(80);
+    p = put_uint(put_text(p, "hamstrip-strip 1\nvertices "), s.num_vertices);
+    p = put_uint(put_text(p, "\ntriangles "), s.generalized.size() - 2);
+    w.done(put_text(p, s.closed ? "\nclosed 1\n" : "\nclosed 0\n"));
+    emit_indices(w, "generalized", s.generalized);
+    w.text("\nswaps ");
+    for (size_t i = 0; i < s.swaps.size(); i += TextWriter::max_room)
+    {
+        const size_t n = std::min(TextWriter::max_room, s.swaps.size() - i);
+        char* q = w.room(n);
+        for (size_t j = 0; j < n; ++j)
+        {
+            assert(s.swaps[i + j] <= 1);
+            q[j] = s.swaps[i + j] ? '1' : '0';
+        }
+        w.done(q + n);
+    }
+    w.text("\n");
+    emit_indices(w, "gl", s.gl);
+    w.text("\n");
+    return w.flush();
+}
+
+} // namespace
+
+void append_strip_text(std::string& out, const StripView& s)
+{
+    const size_t bound =
+        80 + (1 + max_uint_chars) * (s.generalized.size() + s.gl.size()) + s.swaps.size() + 16;
+    const TextSink sink = detail::appending_to(out, bound);
+    TextWriter w(sink);
+    emit_strip(w, s);
+}
+
+std::string strip_text(const StripView& s)
+{
     std::string out;
-    out.reserve(80 + 11 * (s.generalized.size() + s.gl.size()) + s.swaps.size());
-    out += "hamstrip-strip 1\nvertices ";
-    append_number(out, s.num_vertices);
-    out += "\ntriangles ";
-    append_number(out, t);
-    out += s.closed ? "\nclosed 1\ngeneralized" : "\nclosed 0\ngeneralized";
-    for (uint32_t g : s.generalized)
-    {
-        out += ' ';
-        append_number(out, g);
-    }
-    out += "\nswaps ";
-    for (uint8_t b : s.swaps)
-    {
-        assert(b <= 1);
-        out += b ? '1' : '0';
-    }
-    out += "\ngl";
-    for (uint32_t j : s.gl)
-    {
-        out += ' ';
-        append_number(out, j);
-    }
-    out += '\n';
+    append_strip_text(out, s);
     return out;
+}
+
+std::string format_strip(const StripFile& s)
+{
+    return strip_text(s.view());
+}
+
+bool stream_strip_text(const TextSink& sink, const StripView& s)
+{
+    TextWriter w(sink);
+    return emit_strip(w, s);
 }
 
 namespace

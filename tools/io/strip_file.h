@@ -15,13 +15,27 @@
 // against what is actually present before it allocates, so a huge T in a small file costs nothing.
 #pragma once
 
+#include "text_buffer.h"
+
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace hamstrip::io
 {
+
+// The fields of a strip that the file carries, as views (of a hamstrip::Strip, say, without
+// copying its arrays: StripView{s.num_vertices, s.closed, s.generalized, s.swaps, s.gl}).
+struct StripView
+{
+    uint32_t num_vertices = 0;
+    bool closed = false;
+    std::span<const uint32_t> generalized; // T + 2
+    std::span<const uint8_t> swaps;        // T - 1 values, each 0 or 1
+    std::span<const uint32_t> gl;          // M
+};
 
 // The fields of hamstrip::Strip that the file carries.
 struct StripFile
@@ -34,11 +48,18 @@ struct StripFile
 
     uint32_t num_triangles() const { return generalized.size() >= 2 ? uint32_t(generalized.size() - 2) : 0; }
     bool operator==(const StripFile&) const = default;
+    StripView view() const { return {num_vertices, closed, generalized, swaps, gl}; }
 };
 
-// The file text. Preconditions (asserted): generalized.size() >= 3,
-// swaps.size() == generalized.size() - 3, every swap is 0 or 1.
+// The file text, numbers by std::to_chars (text_buffer.h). Preconditions (asserted):
+// generalized.size() >= 3, swaps.size() == generalized.size() - 3, every swap is 0 or 1.
 std::string format_strip(const StripFile& strip);
+// The same text from views (not named format_strip, so that a braced StripFile stays unambiguous).
+std::string strip_text(const StripView& strip);
+// Appends the text to out (reserved once for it).
+void append_strip_text(std::string& out, const StripView& strip);
+// The text in blocks of 256 KiB (into an AtomicFile, say). False as soon as the sink is.
+bool stream_strip_text(const TextSink& sink, const StripView& strip);
 
 // Parses .strip text. On failure returns false and sets error to "line N: problem".
 bool parse_strip(std::string_view text, StripFile& out, std::string& error);
