@@ -51,14 +51,13 @@ PartResult strip_part(const StripOptions& o, const PolyMesh& poly, StageTimes& t
     so.seed = o.seed;
     so.cache_size = o.cache_size;
     so.traversal = o.traversal == "input" ? Traversal::input : Traversal::spiral;
-    r.chosen = run_strategy(mesh, so);
-    t.split += stage.lap();
-    if (r.chosen.split.cycles_after_join != 1)
-        throw Error(exit_internal, o.input + ": JoinCycles left " + std::to_string(r.chosen.split.cycles_after_join) +
-                                       " cycles (S = F must always succeed)");
-    if (!extract_strip(mesh, r.chosen.bits, r.strip))
-        throw Error(exit_internal, o.input + ": the split does not define a single cycle");
-    t.strip += stage.lap();
+    MeshStrip job;
+    if (std::string p = strip_mesh(mesh, so, job); !p.empty()) throw Error(exit_internal, o.input + ": " + p);
+    stage.lap();
+    t.split += job.split_ms;
+    t.strip += job.strip_ms;
+    r.chosen = std::move(job.chosen);
+    r.strip = std::move(job.strip);
     add_diagonal_statistics(mesh, r.chosen);
     t.analysis += stage.lap();
     return r;
