@@ -8,6 +8,7 @@
 // result.
 #include "mesh_guard.h"
 
+#include "big_buffers.h"
 #include "text_scan.h"
 
 #include <algorithm>
@@ -393,12 +394,24 @@ bool ply_is_float(PlyType t)
     return t == PlyType::f32 || t == PlyType::f64;
 }
 
+// What a property is to the mesh: a coordinate of a vertex position, the face's vertex list, or
+// nothing that hamstrip keeps. Found once from the header, not per element.
+enum class PlyRole : uint8_t
+{
+    other,
+    x,
+    y,
+    z,
+    face_list,
+};
+
 struct PlyProperty
 {
     std::string name;
     PlyType type = PlyType::none;       // scalar type, or the list's item type
     PlyType count_type = PlyType::none; // list count type; none for a scalar
     uint64_t line = 0;                  // header line, for messages
+    PlyRole role = PlyRole::other;
 };
 
 struct PlyElement
@@ -447,9 +460,135 @@ bool is_position(const PlyElement& e, const PlyProperty& p)
            (p.name == "x" || p.name == "y" || p.name == "z");
 }
 
+PlyRole role_of(const PlyElement& e, const PlyProperty& p)
+{
+    if (is_face_list(e, p)) return PlyRole::face_list;
+    if (!is_position(e, p)) return PlyRole::other;
+    return p.name == "x" ? PlyRole::x : p.name == "y" ? PlyRole::y : PlyRole::z;
+}
+
+// Binary PLY, an element of scalars only: fixed-size records, the position properties read at
+// their offsets. False with error set as the property-by-property walk would set it.
+bool ply_fixed_records(std::string_view s, uint64_t& p, const PlyElement& e, bool be, double* xyz,
+                       std::string& error)
+{
+    uint64_t record = 0;
+    struct Coord
+    {
+        uint64_t offset;
+        const PlyProperty* prop;
+    };
+    std::vector<Coord> coords;
+    for (const PlyProperty& q : e.props)
+    {
+        if (q.role != PlyRole::other) coords.push_back({record, &q});
+        record += ply_size(q.type);
+    }
+    const uint64_t avail = s.size() - p;
+    if (record > 0 && avail / record < e.count)
+    {
+        error = "file ends inside " + e.name + " " + str(avail / record) + " of " + str(e.count);
+        return false;
+    }
+    const char* base = s.data() + p;
+    for (uint64_t i = 0; i < e.count; ++i, base += record)
+        for (const Coord& c : coords)
+        {
+            const double v = c.prop->type == PlyType::f32 ? double(load<float>(base + c.offset, be))
+                                                          : load_ply(base + c.offset, c.prop->type, be);
+            if (!std::isfinite(v))
+            {
+                error = e.name + " " + str(i) + " of " + str(e.count) + ": property " + c.prop->name +
+                        " is not finite";
+                return false;
+            }
+            if (xyz) xyz[3 * i + size_t(c.prop->role) - size_t(PlyRole::x)] = v;
+        }
+    p += record * e.count;
+    return true;
+}
+
+// Binary PLY, a face element holding only its vertex list: a count and that many indices per face.
+template <typename Index>
+bool ply_face_lists_of(std::string_view s, uint64_t& p, const PlyElement& e, bool be, uint64_t nv,
+                       GuardResult& r, PolyMesh* out)
+{
+    const PlyProperty& prop = e.props[0];
+    const size_t cs = ply_size(prop.count_type);
+    const char* const base = s.data();
+    auto where = [&](uint64_t i) { return e.name + " " + str(i) + " of " + str(e.count); };
+    for (uint64_t i = 0; i < e.count; ++i)
+    {
+        if (s.size() - p < cs)
+        {
+            r.error = "file ends inside " + where(i);
+            return false;
+        }
+        const double k = load_ply(base + p, prop.count_type, be);
+        p += cs;
+        if (k < 0)
+        {
+            r.error = where(i) + ": negative list count";
+            return false;
+        }
+        const uint64_t n = uint64_t(k);
+        if (n < 3)
+        {
+            r.error = where(i) + " has " + str(n) + (n == 1 ? " vertex" : " vertices") +
+                      " (a face needs at least 3)";
+            return false;
+        }
+        r.face_sizes.push_back(uint32_t(n));
+        if ((s.size() - p) / sizeof(Index) < n)
+        {
+            r.error = "file ends inside " + where(i);
+            return false;
+        }
+        if (out) room_for(out->indices, size_t(n));
+        for (uint64_t j = 0; j < n; ++j)
+        {
+            const Index v = load<Index>(base + p + j * sizeof(Index), be);
+            if (v < 0 || uint64_t(v) >= nv)
+            {
+                r.error = where(i) + " refers to vertex " + str(int64_t(v)) + ", but the file has " +
+                          str(nv) + " vertices";
+                return false;
+            }
+            if (out) out->indices.push_back(uint32_t(v));
+        }
+        p += n * sizeof(Index);
+    }
+    return true;
+}
+
+bool ply_face_lists(std::string_view s, uint64_t& p, const PlyElement& e, bool be, uint64_t nv,
+                    GuardResult& r, PolyMesh* out)
+{
+    switch (e.props[0].type)
+    {
+    case PlyType::i8:
+        return ply_face_lists_of<int8_t>(s, p, e, be, nv, r, out);
+    case PlyType::u8:
+        return ply_face_lists_of<uint8_t>(s, p, e, be, nv, r, out);
+    case PlyType::i16:
+        return ply_face_lists_of<int16_t>(s, p, e, be, nv, r, out);
+    case PlyType::u16:
+        return ply_face_lists_of<uint16_t>(s, p, e, be, nv, r, out);
+    case PlyType::i32:
+        return ply_face_lists_of<int32_t>(s, p, e, be, nv, r, out);
+    case PlyType::u32:
+        return ply_face_lists_of<uint32_t>(s, p, e, be, nv, r, out);
+    default:
+        break; // floating-point indices were refused with the header
+    }
+    r.error =
+        "property " + e.props[0].name + " of element " + e.name + ": vertex indices of a floating-point type";
+    return false;
+}
+
 } // namespace
 
-GuardResult guard_ply(std::string_view s)
+GuardResult read_ply(std::string_view s, PolyMesh* out)
 {
     GuardResult r;
     if (!(s.starts_with("ply\n") || s.starts_with("ply\r\n")))
@@ -644,6 +783,18 @@ GuardResult guard_ply(std::string_view s)
     }
     r.vertices = nv;
     r.face_sizes.reserve(size_t(r.faces));
+    for (PlyElement& e : elements)
+        for (PlyProperty& p : e.props)
+            p.role = role_of(e, p);
+    // The counts are bounded by the bytes above; an index takes at least one byte.
+    if (out)
+    {
+        reserve_huge(out->positions, size_t(3 * nv));
+        out->positions.assign(size_t(3 * nv), 0.0); // a coordinate the file does not give is 0
+        reserve_huge(out->indices, size_t(std::min<uint64_t>(3 * r.faces, body)));
+    }
+    double* const xyz = out ? out->positions.data() : nullptr;
+    const auto axis = [](PlyRole role) { return size_t(role) - size_t(PlyRole::x); };
 
     if (format == 0)
     {
@@ -656,7 +807,7 @@ GuardResult guard_ply(std::string_view s)
                 {
                     auto where = [&] { return e.name + " " + str(i) + " (line " + str(t.line) + ")"; };
                     uint64_t n = 1;
-                    bool face_list = is_face_list(e, p);
+                    const bool face_list = p.role == PlyRole::face_list;
                     if (p.count_type != PlyType::none)
                     {
                         std::string_view tok = t.next();
@@ -682,13 +833,16 @@ GuardResult guard_ply(std::string_view s)
                         if (ply_is_float(p.type))
                         {
                             double x;
-                            Num num = parse_coord(tok, x);
-                            // Any float may be a coordinate; a normal beyond float range is harmless
-                            // but a nan or inf anywhere fails OpenMesh's stream.
+                            const Num num = parse_coord(tok, x, Range::float64);
+                            // A position is kept as the double nearest its text, so only beyond
+                            // double range is it out of range; a nan or inf anywhere is refused
+                            // (it failed OpenMesh's stream, and nothing here wants one).
+                            const bool position = p.role != PlyRole::other && !face_list;
                             if (num == Num::bad || num == Num::non_finite ||
-                                (num == Num::overflow && is_position(e, p)))
+                                (num == Num::overflow && position))
                                 return fail(where() + ": property " + p.name + ": " +
-                                            coord_problem(num, tok));
+                                            coord_problem(num, tok, Range::float64));
+                            if (position && xyz) xyz[3 * i + axis(p.role)] = x;
                         }
                         else
                         {
@@ -700,6 +854,13 @@ GuardResult guard_ply(std::string_view s)
                             if (face_list && (v < 0 || uint64_t(v) >= nv))
                                 return fail(where() + " refers to vertex " + std::string(tok) +
                                             ", but the file has " + str(nv) + " vertices");
+                            if (face_list && out)
+                            {
+                                room_for(out->indices, 1);
+                                out->indices.push_back(uint32_t(v));
+                            }
+                            else if (p.role != PlyRole::other && xyz) // an integer coordinate
+                                xyz[3 * i + axis(p.role)] = double(v);
                         }
                     }
                 }
@@ -709,12 +870,28 @@ GuardResult guard_ply(std::string_view s)
     const char* base = s.data();
     uint64_t p = pos;
     for (const PlyElement& e : elements)
+    {
+        // The common layouts get a loop of their own (same checks, same messages): an element of
+        // scalars only is fixed records, and a face element of only its vertex list is a count
+        // and indices per face. Anything else goes property by property below.
+        const bool scalars = std::all_of(e.props.begin(), e.props.end(),
+                                         [](const PlyProperty& q) { return q.count_type == PlyType::none; });
+        if (scalars)
+        {
+            if (!ply_fixed_records(s, p, e, be, xyz, r.error)) return r;
+            continue;
+        }
+        if (e.props.size() == 1 && e.props[0].role == PlyRole::face_list)
+        {
+            if (!ply_face_lists(s, p, e, be, nv, r, out)) return r;
+            continue;
+        }
         for (uint64_t i = 0; i < e.count; ++i)
             for (const PlyProperty& prop : e.props)
             {
                 auto where = [&] { return e.name + " " + str(i) + " of " + str(e.count); };
                 uint64_t n = 1;
-                bool face_list = is_face_list(e, prop);
+                const bool face_list = prop.role == PlyRole::face_list;
                 if (prop.count_type != PlyType::none)
                 {
                     size_t cs = ply_size(prop.count_type);
@@ -734,22 +911,27 @@ GuardResult guard_ply(std::string_view s)
                 size_t size = ply_size(prop.type);
                 if ((s.size() - p) / size < n) return fail("file ends inside " + where());
                 if (face_list)
+                {
+                    if (out) room_for(out->indices, size_t(n));
                     for (uint64_t j = 0; j < n; ++j)
                     {
                         double v = load_ply(base + p + j * size, prop.type, be);
                         if (v < 0 || v >= double(nv))
                             return fail(where() + " refers to vertex " + str(int64_t(v)) +
                                         ", but the file has " + str(nv) + " vertices");
+                        if (out) out->indices.push_back(uint32_t(v));
                     }
-                else if (is_position(e, prop))
+                }
+                else if (prop.role != PlyRole::other)
                 {
                     double v = load_ply(base + p, prop.type, be);
-                    if (!std::isfinite(v) || std::fabs(v) > double(FLT_MAX))
-                        return fail(where() + ": property " + prop.name + " is " +
-                                    (std::isfinite(v) ? "out of float range" : "not finite"));
+                    if (!std::isfinite(v))
+                        return fail(where() + ": property " + prop.name + " is not finite");
+                    if (xyz) xyz[3 * i + axis(prop.role)] = v; // float or double, exact
                 }
                 p += n * size;
             }
+    }
     return r;
 }
 
@@ -1037,7 +1219,7 @@ GuardResult guard(MeshFormat format, std::string_view bytes)
     case MeshFormat::off:
         return guard_off(bytes);
     case MeshFormat::ply:
-        return guard_ply(bytes);
+        return read_ply(bytes, nullptr);
     case MeshFormat::stl:
         return guard_stl(bytes);
     case MeshFormat::om:

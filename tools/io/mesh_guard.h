@@ -1,5 +1,5 @@
-// Pre-scan of OFF, PLY, STL and OM files before OpenMesh reads them: bounds, malformed elements,
-// expected counts.
+// Pre-scan of OFF, STL and OM files before OpenMesh reads them (bounds, malformed elements,
+// expected counts), and the one-pass PLY reader, which is the same walk building the mesh.
 //
 // OpenMesh 9.0's readers trust their input (see mesh_reader.h for what they do with bad files),
 // so each guard walks the file bytes once, the way OpenMesh will consume them, without building
@@ -8,6 +8,8 @@
 // (and each face's size), so that the reader can detect anything OpenMesh drops or alters.
 // Internal to hamstrip_io; OpenMesh is not used here.
 #pragma once
+
+#include <hamstrip/poly_mesh.h>
 
 #include <cstdint>
 #include <string>
@@ -38,11 +40,15 @@ struct GuardResult
 };
 
 GuardResult guard_off(std::string_view bytes);
-GuardResult guard_ply(std::string_view bytes);
+// PLY (ASCII and binary) is not left to OpenMesh either: the same walk that checks the file also
+// builds the mesh when out is given (positions as doubles: binary float and double values exact,
+// ASCII text to the nearest double; faces in file order; face_sizes stay in the result).
+GuardResult read_ply(std::string_view bytes, PolyMesh* out);
 GuardResult guard_stl(std::string_view bytes);
 GuardResult guard_om(std::string_view bytes);
 
-// The guard of a format OpenMesh reads; MeshFormat::obj is not one (obj_reader.h reads it).
+// The guard of a format's file (for PLY, read_ply without building); MeshFormat::obj has none
+// (obj_reader.h reads it in one pass).
 GuardResult guard(MeshFormat format, std::string_view bytes);
 
 } // namespace hamstrip::io::detail

@@ -14,7 +14,6 @@
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/reader/OFFReader.hh>
 #include <OpenMesh/Core/IO/reader/OMReader.hh>
-#include <OpenMesh/Core/IO/reader/PLYReader.hh>
 #include <OpenMesh/Core/IO/reader/STLReader.hh>
 #include <OpenMesh/Core/Mesh/BaseKernel.hh>
 #include <OpenMesh/Core/System/omstream.hh>
@@ -417,7 +416,6 @@ void register_readers()
     static const bool registered = []
     {
         om::IO::OFFReader();
-        om::IO::PLYReader();
         om::IO::STLReader();
         om::IO::OMReader();
         return true;
@@ -484,6 +482,18 @@ ReadResult read_mesh_impl(const std::string& filename)
         out.mesh = std::move(obj.mesh);
         out.uvs = std::move(obj.uvs);
         out.uv_indices = std::move(obj.uv_indices);
+        return out;
+    }
+
+    if (format == MeshFormat::ply)
+    {
+        // One pass too: the walk that guarded OpenMesh's PLY reader builds the mesh itself.
+        GuardResult g = detail::read_ply(bytes.view(), &out.mesh);
+        bytes.release();
+        if (!g.error.empty()) return failed(g.error);
+        out.mesh.face_sizes = std::move(g.face_sizes);
+        if (out.mesh.face_sizes.empty()) return failed("no faces (nothing to read as a mesh)");
+        out.ok = true;
         return out;
     }
 

@@ -1,10 +1,13 @@
-// Mesh file reader: OBJ through a one-pass reader of our own, OFF, PLY, STL and OM through
+// Mesh file reader: OBJ and PLY through one-pass readers of our own, OFF, STL and OM through
 // OpenMesh; delivered to the core exactly as the file states it, or refused with one line naming
 // the file and the element.
 //
-// OBJ (obj_reader.h) is parsed once, with every check made while the arrays are built. Until
-// issue 18 it went through OpenMesh like the other formats, behind a pre-scan: two parses of
-// every byte, at about 40 MB/s (docs/results.md, "File I/O").
+// OBJ (obj_reader.h) and PLY (mesh_guard.h, read_ply) are parsed once, with every check made
+// while the arrays are built. Until issue 18 they went through OpenMesh like the other formats,
+// behind a pre-scan: two parses of every byte, at 30-50 MB/s (docs/results.md, "File I/O").
+// PLY keeps the pre-scan's rules, including those that only protected OpenMesh (list count types,
+// the vertex list first among face properties, float or double binary positions, end_header
+// alone on its line), so that every file refused before is refused still.
 //
 // The other formats: OpenMesh does the parsing, through an importer of our own (never
 // PolyMeshT::add_face, which rewrites non-manifold faces). Its readers are not safe on bad input,
@@ -22,15 +25,16 @@
 // pre-scan counted. Any disagreement is an error, never a silent change of the mesh.
 //
 // What reaches the core is exact in topology: the file's vertex count, its faces in file order,
-// each with its vertices in file order. Positions: OBJ coordinates are read at full precision,
-// as the double nearest the decimal text (std::from_chars), so a file written by obj_writer.h
-// reads back bit for bit; a coordinate beyond double range is refused. (Before issue 18 they
-// were rounded to float, as OpenMesh reads them, and refused beyond float range.) OFF, PLY and
-// STL positions are still the file's values rounded to float, because OpenMesh's readers parse
-// into Vec3f (OM files may store doubles; those arrive exact). STL has no shared vertices;
-// OpenMesh merges equal positions, and that merged mesh is what is returned. Topology
-// (manifoldness, repeated vertices in OFF/PLY/OM faces) is judged by the core, not here; a face
-// needs at least 3 vertices and valid indices to pass.
+// each with its vertices in file order. Positions: OBJ and ASCII PLY coordinates are read at full
+// precision, as the double nearest the decimal text (std::from_chars), so a file written by
+// obj_writer.h reads back bit for bit; binary PLY float and double values arrive exact; a
+// coordinate beyond double range is refused. (Before issue 18 they were rounded to float, as
+// OpenMesh reads them, and refused beyond float range.) OFF and STL positions are still the
+// file's values rounded to float, because OpenMesh's readers parse into Vec3f (OM files may store
+// doubles; those arrive exact). STL has no shared vertices; OpenMesh merges equal positions, and
+// that merged mesh is what is returned. Topology (manifoldness, repeated vertices in OFF/PLY/OM
+// faces) is judged by the core, not here; a face needs at least 3 vertices and valid indices to
+// pass.
 #pragma once
 
 #include <hamstrip/shapes.h>
@@ -60,8 +64,8 @@ struct ReadResult
 // Reads a mesh file; the format comes from the extension (case-insensitive). Never throws.
 // Element numbers in messages follow the file's own convention: OBJ vertex references are
 // 1-based as written; OFF, PLY, STL and OM elements are 0-based. Text formats also give the line.
-// OBJ reads need no lock; the other formats are not thread-safe against other users of
-// OpenMesh's IOManager and log streams (serialised here).
+// OBJ and PLY reads need no lock; OFF, STL and OM reads are not thread-safe against other users
+// of OpenMesh's IOManager and log streams (serialised here).
 ReadResult read_mesh(const std::string& filename);
 
 // The extensions read_mesh accepts, lower case without the dot: obj, off, ply, stl, om.
