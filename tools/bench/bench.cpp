@@ -3,6 +3,8 @@
 // hand: every figure is computed here, in this run.
 #include "bench.h"
 
+#include "end_to_end.h"
+
 #include <hamstrip/strategies.h>
 #include <io/mesh_reader.h>
 
@@ -284,6 +286,79 @@ std::vector<Pipeline> pipelines(const Throughput& t)
              {&t.conn_fresh, &t.split_default, &t.strip_fresh}}};
 }
 
+double mb(double bytes) { return bytes / 1e6; }
+
+// The end-to-end section: strip rows with the CLI's stage times, subdiv rows against the run
+// without output (the issue 18 targets are ratios to it).
+std::string end_to_end_markdown(const EndToEnd& e, unsigned reps)
+{
+    std::ostringstream md;
+    md << "\n## End to end: the CLI as a user runs it\n\n"
+       << "Each command runs as a child process of this binary, " << reps
+       << " times (outputs removed before each run, outside the timing); medians. Wall: from spawn to "
+          "exit; peak RSS: the child's ru_maxrss (wait4); stage times: the command's own --json. IN is the "
+          "1000 x 1000 torus OBJ from `hamstrip gen torus 1000 1000` for strip, "
+          "keenan_blub_quadrangulated.obj for subdiv. MB are 10^6 bytes.\n";
+    for (const std::string& n : e.notes)
+        md << "\n- " << n << "\n";
+    bool header = false;
+    for (const EndToEndRow& r : e.rows)
+    {
+        if (r.command.rfind("strip", 0) != 0) continue;
+        if (!header)
+            md << "\n| command | input MB | wall ms | peak RSS MB | load ms | load MB/s | connectivity + analysis + "
+                  "split + strip ms | write ms | written MB | write MB/s | total ms (--json) |\n"
+               << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+        header = true;
+        const nlohmann::json& t = r.time_ms;
+        const double load = t.value("load", 0.0), write = t.value("write", 0.0);
+        const double core = t.value("connectivity", 0.0) + t.value("analysis", 0.0) + t.value("split", 0.0) +
+                            t.value("strip", 0.0);
+        md << "| `" << r.command << "` | " << fmt(mb(double(r.input_bytes)), 1) << " | "
+           << fmt(median(r.wall_ms), 0) << " | " << fmt(median(r.peak_mb), 0) << " | " << fmt(load, 0) << " | "
+           << fmt(mb(double(r.input_bytes)) / load * 1e3, 0) << " | " << fmt(core, 0) << " | " << fmt(write, 0)
+           << " | " << fmt(mb(double(r.output_bytes)), 1) << " | "
+           << (r.output_bytes ? fmt(mb(double(r.output_bytes)) / write * 1e3, 0) : std::string("-")) << " | "
+           << fmt(t.value("total", 0.0), 0) << " |\n";
+    }
+    const EndToEndRow* plain = nullptr;
+    header = false;
+    for (const EndToEndRow& r : e.rows)
+    {
+        if (r.command.rfind("subdiv", 0) != 0) continue;
+        if (!plain) plain = &r;
+        if (!header)
+            md << "\n| command | wall s | peak RSS MB | refine + connectivity + strip s (all levels) | rest of the "
+                  "wall s | written MB | wall / without output | peak RSS / without output | written MB per "
+                  "extra second |\n"
+               << "|---|---|---|---|---|---|---|---|---|\n";
+        header = true;
+        const double wall = median(r.wall_ms), extra = wall - median(plain->wall_ms);
+        md << "| `" << r.command << "` | " << fmt(wall / 1e3, 2) << " | " << fmt(median(r.peak_mb), 0) << " | "
+           << fmt(r.core_ms / 1e3, 2) << " | " << fmt((wall - r.core_ms) / 1e3, 2) << " | "
+           << fmt(mb(double(r.output_bytes)), 1) << " | " << fmt(wall / median(plain->wall_ms), 2) << " | "
+           << fmt(median(r.peak_mb) / median(plain->peak_mb), 2) << " | "
+           << (r.output_bytes && extra > 0 ? fmt(mb(double(r.output_bytes)) / extra * 1e3, 0) : std::string("-"))
+           << " |\n";
+    }
+    return md.str();
+}
+
+nlohmann::json end_to_end_json(const EndToEnd& e)
+{
+    nlohmann::json rows = nlohmann::json::array();
+    for (const EndToEndRow& r : e.rows)
+        rows.push_back({{"command", r.command},
+                        {"input", r.input},
+                        {"input_bytes", r.input_bytes},
+                        {"output_bytes", r.output_bytes},
+                        {"wall_ms", r.wall_ms},
+                        {"peak_rss_mb", r.peak_mb},
+                        {"time_ms", r.time_ms},
+                        {"core_ms", r.core_ms}});
+    return {{"rows", rows}, {"notes", e.notes}};
+}
+
 } // namespace
 
 std::vector<std::string> default_meshes(const std::string& models_dir, bool quick)
@@ -307,6 +382,14 @@ Report run_bench(const BenchConfig& config)
     const unsigned reps = std::max(1u, config.quick ? 1u : config.reps);
     const std::vector<std::string> specs =
         config.meshes.empty() ? default_meshes(config.models_dir, config.quick) : config.meshes;
+    // The CLI as a user runs it: seconds to minutes of child processes, so not in a quick run.
+    // First, while this process is small: a child's ru_maxrss starts from its parent's peak
+    // (posix_spawn shares the parent's memory until the exec, whose peak the kernel carries over).
+    EndToEnd e2e;
+    if (config.quick)
+        e2e.notes.push_back("end-to-end rows skipped: --quick");
+    else
+        e2e = run_end_to_end(config.models_dir, reps);
     std::vector<MeshEntry> meshes;
     for (const std::string& spec : specs)
     {
@@ -545,6 +628,7 @@ Report run_bench(const BenchConfig& config)
            << " M tri/s) | " << fmt(mean(c.wall), 1) << " | " << fmt(median(c.wall), 1) << " | "
            << fmt(tp.triangles / median(c.wall) / 1e3, 1) << " | " << fmt(median(c.cpu), 1) << " | "
            << fmt(tp.triangles / median(c.cpu) / 1e3, 1) << " |\n";
+    md << end_to_end_markdown(e2e, reps);
     md << "\n## Per mesh\n";
     for (const MeshEntry& e : meshes)
     {
@@ -633,6 +717,7 @@ Report run_bench(const BenchConfig& config)
         peers.push_back(
             {{"peer", c.name}, {"notes_mtri_per_s", c.notes_mtri_per_s}, {"ms", c.wall}, {"cpu_ms", c.cpu}});
     j["throughput_torus_1000"] = {{"triangles", tp.triangles}, {"stages", stages}, {"reference_peers", peers}};
+    j["end_to_end"] = end_to_end_json(e2e);
     return {md.str(), j.dump(1) + "\n"};
 }
 

@@ -102,7 +102,7 @@ struct BenchConfig
     std::vector<std::string> meshes; // empty: default_meshes(models_dir, quick)
     std::string models_dir;          // ../shared/models/closed_quad
     unsigned reps = 3;
-    bool quick = false; // fewer, smaller meshes and one repetition
+    bool quick = false; // fewer, smaller meshes, one repetition, no end-to-end rows (end_to_end.h)
 };
 
 std::vector<std::string> default_meshes(const std::string& models_dir, bool quick);
