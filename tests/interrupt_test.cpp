@@ -1,6 +1,7 @@
-// Fault test of interrupted runs (issue 23): `hamstrip subdiv -o DIR` and `hamstrip strip -o
-// --strip --gltf`, stopped by SIGINT, SIGTERM or SIGKILL at random points, leave no temporary or
-// hidden file, only complete outputs, and the input untouched, and exit 130, 143 or by signal 9.
+// Fault test of interrupted runs (issue 23): `hamstrip subdiv -o DIR` (two strategies, 15 files)
+// and `hamstrip strip -o --strip --gltf`, stopped by SIGINT, SIGTERM or SIGKILL at random points,
+// leave no temporary or hidden file, only complete outputs, and the input untouched, and exit
+// 130, 143 or by signal 9.
 //
 // Each command first runs to the end once: its files are checked for form (a .strip passes
 // `hamstrip verify`, an .obj loads, a .glb's header length is its size) and remembered by
@@ -188,8 +189,9 @@ const char* signal_name(int sig)
 std::map<std::string, uint64_t> reference_run(const Job& job, const TempDir& dir, double& seconds)
 {
     clear_outputs(job);
-    const auto start = Clock::now();
     const pid_t pid = spawn(job.args, dir / "stderr.txt", false);
+    wait_for_handlers(pid); // timed from here, as the kill points are (ASan's start-up is long)
+    const auto start = Clock::now();
     const Ended end = wait_exit(pid);
     seconds = std::chrono::duration<double>(Clock::now() - start).count();
     INFO(job.name << ": " << slurp(dir / "stderr.txt"));
@@ -282,6 +284,7 @@ void interrupt_runs(const Job& job, const TempDir& dir, int kills, int fallback_
         CHECK(last.rfind(std::string("hamstrip: interrupted by ") + signal_name(sig), 0) == 0);
         if (last.find("no output") != std::string::npos) CHECK(left.empty());
     }
+    INFO(job.name << ": " << interrupted << " of " << kills + fallback_kills << " runs interrupted");
     CHECK(interrupted * 2 >= kills + fallback_kills); // most kill points land inside the run
 }
 
@@ -301,15 +304,16 @@ TEST_CASE("interrupt: subdiv -o DIR stopped by SIGINT, SIGTERM or SIGKILL leaves
 {
     TempDir dir;
     const fs::path input = torus(dir, sanitized ? 50 : 100), levels = dir / "levels";
-    const Job job{"subdiv",
-                  {"subdiv", input.string(), "--levels", "2", "-o", levels.string()},
-                  levels,
-                  input,
-                  true,
-                  [](const std::string& strip, const fs::path& reference)
-                  {
-                      return reference / (strip.substr(0, strip.find('.')) + ".obj"); // level-L.TAG.strip
-                  }};
+    const Job job{
+        "subdiv",
+        {"subdiv", input.string(), "--levels", "2", "--fine", "hier,parallel", "-o", levels.string()},
+        levels,
+        input,
+        true,
+        [](const std::string& strip, const fs::path& reference)
+        {
+            return reference / (strip.substr(0, strip.find('.')) + ".obj"); // level-L.TAG.strip
+        }};
     interrupt_runs(job, dir, sanitized ? 4 : 8, sanitized ? 1 : 2, 23);
 }
 
