@@ -5,6 +5,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "gltf_export.h"
+#include "output_set.h"
 #include "strip_report.h"
 
 #include <io/obj_writer.h>
@@ -116,34 +117,10 @@ std::string file_name(const std::string& dir, uint32_t level, const char* strate
     return (std::filesystem::path(dir) / (name + ext)).string();
 }
 
-// The files a run has written. A run that fails part-way removes them again (and the output
-// directory if it made it), so a failure leaves no output behind, as for a single atomic file.
-struct OutputLog
-{
-    std::vector<std::string> files;
-    std::string created_dir;
-    bool committed = false;
-
-    void write(const std::string& path, const std::string& content, const std::string& input)
-    {
-        write_output(path, content, input);
-        files.push_back(path);
-    }
-    ~OutputLog()
-    {
-        if (committed) return;
-        std::error_code ec;
-        for (const std::string& f : files)
-            std::filesystem::remove(f, ec);
-        if (!created_dir.empty() && std::filesystem::is_empty(created_dir, ec))
-            std::filesystem::remove(created_dir, ec);
-    }
-};
-
 int run_subdiv(const SubdivOptions& o)
 {
     Timer total;
-    OutputLog log;
+    OutputSet log; // a failed or interrupted run leaves none of its level files (output_set.h)
     subdiv::HierarchyOptions ho;
     ho.levels = o.levels;
     ho.strategies = parse_fine(o.fine);
@@ -163,7 +140,7 @@ int run_subdiv(const SubdivOptions& o)
     if (h.ok() && !o.out_dir.empty())
     {
         std::error_code ec;
-        if (!std::filesystem::exists(o.out_dir, ec)) log.created_dir = o.out_dir;
+        if (!std::filesystem::exists(o.out_dir, ec)) log.set_created_dir(o.out_dir);
         std::filesystem::create_directories(o.out_dir, ec);
         if (ec) throw Error(exit_output, o.out_dir + ": cannot create the directory (" + ec.message() + ")");
     }
@@ -226,7 +203,7 @@ int run_subdiv(const SubdivOptions& o)
         throw Error(hierarchy_exit(h.error()), e);
     }
     gltf.write({{"fine", o.fine}, {"cache_size", o.cache_size}});
-    log.committed = true;
+    log.commit();
     if (o.json)
         std::printf("%s\n", nlohmann::json{{"input", o.input},
                                            {"cache_size", o.cache_size},
