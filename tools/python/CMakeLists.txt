@@ -93,9 +93,11 @@ target_link_libraries(hamstrip_python PRIVATE hamstrip::core hamstrip::subdiv ha
 # Keep the static libraries' symbols out of the module's dynamic symbol table.
 target_link_options(hamstrip_python PRIVATE -Wl,--exclude-libs,ALL)
 hamstrip_warnings(hamstrip_python)
-add_custom_command(TARGET hamstrip_python POST_BUILD
-                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/hamstrip/__init__.py
-                           ${CMAKE_CURRENT_BINARY_DIR}/hamstrip/__init__.py)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hamstrip/__init__.py
+                   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/hamstrip/__init__.py
+                           ${CMAKE_CURRENT_BINARY_DIR}/hamstrip/__init__.py
+                   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hamstrip/__init__.py)
+add_custom_target(hamstrip_python_package ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/hamstrip/__init__.py)
 
 # cmake --install: the package into the prefix's site directory for that interpreter
 # (lib/python3.X/dist-packages for Debian's python3, site-packages for others).

@@ -42,9 +42,8 @@ int main(int argc, char** argv)
         const double c = cpu_ms();
         hamstrip::QuadMesh mesh;
         if (!hamstrip::build_quad_mesh(nv, std::span<const uint32_t>(quads), mesh).ok()) return 2;
-        const hamstrip::StrategyResult r = hamstrip::run_strategy(mesh, options);
-        hamstrip::Strip strip;
-        if (!hamstrip::extract_strip(mesh, r.bits, strip)) return 3;
+        hamstrip::MeshStrip job;
+        if (!hamstrip::strip_mesh(mesh, options, job).empty()) return 3;
         cpu.push_back(cpu_ms() - c);
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
     }

@@ -20,7 +20,8 @@ __all__ = ["Level", "Strip", "fifo_acmr", "fine_strategies", "keep_freed_memory"
            "strategies", "strip", "verify", "write_gltf"]
 
 Strip.__repr__ = lambda s: f"<hamstrip.Strip {s.strategy}: {len(s)} triangles>"
-Level.__repr__ = lambda l: f"<hamstrip.Level {l.level}: {len(l.quads)} faces, strips {', '.join(l.strips)}>"
+Level.__repr__ = lambda l: f"<hamstrip.Level {l.level}: {len(l.quads[0] if isinstance(l.quads, tuple) else l.quads)} " \
+                          f"faces, strips {', '.join(l.strips) or 'none'}>"
 Level.stats = property(lambda l: {name: s.stats for name, s in l.strips.items()},
                        doc="Per fine strategy, the `hamstrip subdiv --json` row of this level (a new dict).")
 

@@ -53,25 +53,19 @@ std::unique_ptr<StripResult> make_strip(py::handle faces, const std::string& str
     const StrategyOptions options{strategy, seed, cache_size,
                                   traversal == "input" ? Traversal::input : Traversal::spiral};
     Diagnostic d;
-    bool single = false;
+    MeshStrip job;
+    std::string problem;
     {
         py::gil_scoped_release free_the_interpreter;
-        Clock::time_point t = Clock::now();
+        const Clock::time_point t = Clock::now();
         d = f.build(*r->mesh);
         r->times.connectivity = ms_since(t);
-        if (d.ok())
-        {
-            t = Clock::now();
-            r->chosen = run_strategy(*r->mesh, options);
-            r->times.split = ms_since(t);
-            t = Clock::now();
-            single =
-                r->chosen.split.cycles_after_join == 1 && extract_strip(*r->mesh, r->chosen.bits, r->strip);
-            r->times.strip = ms_since(t);
-        }
+        if (d.ok()) problem = strip_mesh(*r->mesh, options, job); // the strategy, the split, the walk
     }
     if (!d.ok()) throw py::value_error(d.message());
-    if (!single) throw std::runtime_error("internal error: the split does not define a single cycle");
+    if (!problem.empty()) throw std::runtime_error("internal error: " + problem);
+    r->times.split = job.split_ms, r->times.strip = job.strip_ms;
+    r->chosen = std::move(job.chosen), r->strip = std::move(job.strip);
     return r;
 }
 
