@@ -229,7 +229,7 @@ TEST_CASE("read_mesh: non-orientable and non-manifold meshes arrive exactly as i
     const PolyMesh back = require_read(dir.write("klein.obj", hamstrip::io::obj_text(klein)));
     CHECK(back.indices == klein.indices);
     CHECK(back.face_sizes == klein.face_sizes);
-    CHECK(back.positions == float_rounded(klein).positions);
+    CHECK(back.positions == klein.positions); // OBJ positions arrive exact (mesh_reader.h)
 
     // Three quads on the edge (0,1), and a face repeating a vertex in OFF: kept for the core to judge.
     const PolyMesh fan = require_read(dir.write(
@@ -328,7 +328,9 @@ TEST_CASE("read_mesh: NaN and infinite coordinates name the vertex", "[io]")
     require_error(dir.write("n.obj", "v 0 0 0\nv nan 0 0\nv 1 1 0\nf 1 2 3\n"),
                   {"line 2", "vertex 2", "non-finite coordinate 'nan'"});
     require_error(dir.write("i.obj", "v 0 0 0\nv 1 0 0\nv 1 -inf 0\nf 1 2 3\n"), {"line 3", "vertex 3", "'-inf'"});
-    require_error(dir.write("big.obj", "v 0 0 1e39\nv 1 0 0\nv 1 1 0\nf 1 2 3\n"), {"line 1", "out of float range"});
+    // OBJ positions are doubles now: beyond float range is fine, beyond double range is not.
+    CHECK(require_read(dir.write("f.obj", "v 0 0 1e39\nv 1 0 0\nv 1 1 0\nf 1 2 3\n")).positions[2] == 1e39);
+    require_error(dir.write("big.obj", "v 0 0 1e309\nv 1 0 0\nv 1 1 0\nf 1 2 3\n"), {"line 1", "out of double range"});
     require_error(dir.write("n.off", "OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n"), {"line 4", "vertex 1", "'inf'"});
     std::string ply = cube_ply_ascii();
     ply.replace(ply.find("\n1 -1 -1\n"), 9, "\n1 nan -1\n");
@@ -524,14 +526,14 @@ TEST_CASE("obj_text: write then read gives the same mesh", "[io]")
                                  hamstrip::make_klein(9, 6), hamstrip::refine_catmull_clark(hamstrip::make_genus(1, 1))})
     {
         const std::string path = dir.file("m.obj");
-        // Float-representable positions come back identical; others as their float rounding.
+        // Positions come back identical, float-representable or not (shortest round-trip text).
         REQUIRE(hamstrip::io::write_file_atomic(path, hamstrip::io::obj_text(float_rounded(mesh)), error));
         const PolyMesh exact = require_read(path);
         CHECK(exact.positions == float_rounded(mesh).positions);
         CHECK(exact.face_sizes == mesh.face_sizes);
         CHECK(exact.indices == mesh.indices);
         REQUIRE(hamstrip::io::write_file_atomic(path, hamstrip::io::obj_text(mesh), error));
-        CHECK(require_read(path).positions == float_rounded(mesh).positions);
+        CHECK(require_read(path).positions == mesh.positions);
     }
     // Mixed polygon sizes survive too.
     PolyMesh prism;
