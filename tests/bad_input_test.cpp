@@ -23,7 +23,8 @@ const std::map<std::string, Expect>& expectations()
         {"bad_number.off", {2, 2}},
         {"billion.off", {2, 2}},
         {"billion.ply", {2, 2}},
-        {"boundary.obj", {3, 3}},
+        // An open box: valid for strip since issue 16 (a verified strip); subdiv as before.
+        {"boundary.obj", {0, 3}},
         {"bowtie.obj", {3, 3}},
         {"duplicate_face.obj", {3, 3}},
         {"empty.obj", {2, 2}},
@@ -35,8 +36,8 @@ const std::map<std::string, Expect>& expectations()
         {"inconsistent_winding.obj", {0, 3}},
         {"index_2pow31.obj", {2, 2}},
         {"inf.obj", {2, 2}},
-        // A pyramid: not quads (strip refuses), a fine cage (subdiv strips it from level 1).
-        {"mixed_tri_quad.off", {3, 0}},
+        // A pyramid: triangles and a quad, stripped as it is since issue 16; a fine cage for subdiv.
+        {"mixed_tri_quad.off", {0, 0}},
         {"nan.obj", {2, 2}},
         {"negative_index.obj", {2, 2}},
         {"negative_index.off", {2, 2}},
@@ -44,13 +45,14 @@ const std::map<std::string, Expect>& expectations()
         {"out_of_range.obj", {2, 2}},
         {"repeated_vertex.obj", {2, 2}},
         {"text_as_stl.stl", {2, 2}},
-        // A cube with one quad split in two triangles: strip refuses, subdiv accepts.
-        {"triangle.obj", {3, 0}},
+        // A cube with one quad split in two triangles: valid for both since issue 16.
+        {"triangle.obj", {0, 0}},
         {"truncated.obj", {3, 3}},
         {"truncated.off", {2, 2}},
         {"truncated.ply", {2, 2}},
         {"truncated_binary.ply", {2, 2}},
-        {"two_components.obj", {3, 3}},
+        // Two cubes: two strips in one .strip v2 since issue 16; subdiv as before.
+        {"two_components.obj", {0, 3}},
         {"unknown_extension.xyz", {2, 2}},
     };
     return e;

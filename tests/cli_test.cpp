@@ -41,6 +41,7 @@ TEST_CASE("cli strip and verify: generated meshes give one closed strip that ver
 
         // The ACMR reported equals an independent recount over the triangles written to OUT.obj.
         const hamstrip::io::ReadResult tris = hamstrip::io::read_mesh(obj);
+        INFO(tris.message);
         REQUIRE(tris.ok);
         CHECK(tris.mesh.num_faces() == 2 * in.mesh.num_faces());
         for (uint32_t k : {16u, 32u, 64u})
@@ -111,13 +112,8 @@ TEST_CASE("cli strip: bad input gets one line naming the file and the element, a
         std::string must_mention;
     };
     const std::vector<Case> cases = {
-        {"triangle.obj", verts + "f 1 4 3\nf 1 3 2\n" + cube_faces.substr(10), 3, "face 0"},
+        // A triangle, an open box and two cubes are valid since issue 16: see the last test cases.
         {"fin.obj", verts + "v 2 0 0\nv 2 0 1\n" + cube_faces + "f 1 2 9 10\n", 3, "non-manifold edge (0,1)"},
-        {"open.obj", verts + cube_faces.substr(0, cube_faces.size() - 10), 3, "boundary edge"},
-        {"two.obj",
-         verts + "v 5 0 0\nv 6 0 0\nv 6 1 0\nv 5 1 0\nv 5 0 1\nv 6 0 1\nv 6 1 1\nv 5 1 1\n" + cube_faces +
-             "f 9 12 11 10\nf 13 14 15 16\nf 9 10 14 13\nf 10 11 15 14\nf 11 12 16 15\nf 12 9 13 16\n",
-         3, "2 connected components"},
         {"range.obj", verts + cube_faces + "f 1 2 3 99\n", 2, "99"},
     };
     for (const Case& c : cases)
@@ -156,12 +152,15 @@ TEST_CASE("cli policies: --components each and --subdivide-first turn refusals i
 {
     TempDir dir;
     const fs::path bad = fs::path(HAMSTRIP_SOURCE_DIR) / "tests" / "data" / "bad";
-    SECTION("two components: refused, naming the flag; with the flag, one verified strip each")
+    SECTION("two components: without the flag one .strip v2 of two strips; with it, one verified strip each")
     {
         const std::string in = (bad / "two_components.obj").string(), strip = (dir / "tc.strip").string();
-        const Run refused = run_cli("strip '" + in + "'", dir);
-        CHECK(refused.code == 3);
-        CHECK(refused.err.find("--components each") != std::string::npos);
+        const Run whole = run_cli("strip '" + in + "' --strip '" + strip + "' --json", dir);
+        REQUIRE(whole.code == 0);
+        CHECK(nlohmann::json::parse(whole.out)["strip"]["strips"] == 2);
+        CHECK(slurp(strip).rfind("hamstrip-strip 2\n", 0) == 0);
+        CHECK(run_cli("verify '" + in + "' '" + strip + "'", dir).code == 0);
+        fs::remove(strip);
         const Run r = run_cli("strip '" + in + "' --components each --strip '" + strip + "' --json", dir);
         REQUIRE(r.code == 0);
         const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -173,20 +172,20 @@ TEST_CASE("cli policies: --components each and --subdivide-first turn refusals i
         CHECK_FALSE(fs::exists(strip));
         CHECK(run_cli("verify '" + in + "' '" + strip + "' --components each", dir).code == 0);
         // Each part's strip alone does not cover the whole mesh.
-        CHECK(run_cli("verify '" + in + "' '" + (dir / "tc.0.strip").string() + "'", dir).code == 3);
+        CHECK(run_cli("verify '" + in + "' '" + (dir / "tc.0.strip").string() + "'", dir).code == 5);
     }
-    SECTION("a triangle/quad pyramid: refused, naming the flag; with the flag, its level 1 is stripped")
+    SECTION("a triangle/quad pyramid: stripped as it is; with the flag, its level 1 is stripped")
     {
         const std::string in = (bad / "mixed_tri_quad.off").string(), strip = (dir / "p.strip").string();
-        const Run refused = run_cli("strip '" + in + "'", dir);
-        CHECK(refused.code == 3);
-        CHECK(refused.err.find("--subdivide-first") != std::string::npos);
+        const Run direct = run_cli("strip '" + in + "' --strip '" + strip + "'", dir);
+        REQUIRE(direct.code == 0);
+        CHECK(run_cli("verify '" + in + "' '" + strip + "'", dir).code == 0);
         const Run r = run_cli("strip '" + in + "' --subdivide-first --strip '" + strip + "' --json", dir);
         REQUIRE(r.code == 0);
         const nlohmann::json j = nlohmann::json::parse(r.out);
         CHECK(j["mesh"]["faces"] == 16); // 4 triangles * 3 + 1 quad * 4 children
         CHECK(run_cli("verify '" + in + "' '" + strip + "' --subdivide-first", dir).code == 0);
-        CHECK(run_cli("verify '" + in + "' '" + strip + "'", dir).code == 3);
+        CHECK(run_cli("verify '" + in + "' '" + strip + "'", dir).code == 5); // level 1's vertices
     }
 }
 
@@ -272,4 +271,207 @@ TEST_CASE("cli bench and scale: the report goes to stdout and docs/ is left as i
     for (const auto& e : fs::directory_iterator(dir.path))
         if (e.path().filename() != "docs") left.push_back(e.path().filename().string());
     CHECK(left.empty());
+}
+
+namespace
+{
+
+// The cube: 8 vertices, 6 quads (1-based OBJ), as in the bad-input case above.
+const std::string cube_verts = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+const std::string cube_quads = "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+
+// Strips `mesh` with -o, --strip and --json, checks the JSON against the files and verify, and
+// returns the JSON.
+nlohmann::json strip_and_verify(const std::string& mesh, const TempDir& dir, const std::string& extra = "")
+{
+    const std::string obj = (dir / "out.obj").string(), strip = (dir / "out.strip").string();
+    for (const char* name : {"out.obj", "out.strip", "out.0.strip", "out.1.strip"})
+        fs::remove(dir / name);
+    const bool parts = extra.find("--components each") != std::string::npos;
+    const Run s =
+        run_cli("strip '" + mesh + "' -o '" + obj + "' --strip '" + strip + "' --json " + extra, dir);
+    INFO(s.err);
+    REQUIRE(s.code == 0);
+    const nlohmann::json j = nlohmann::json::parse(s.out);
+    const nlohmann::json& st = j["strip"];
+    for (const char* k : {"strips", "lower_bound", "boundary_edges", "half_boundary", "pass_through_faces"})
+        CHECK(st.contains(k));
+    CHECK(st["strips"].get<uint32_t>() >= st["lower_bound"].get<uint32_t>());
+    CHECK(st["half_boundary"].get<uint32_t>() == (st["boundary_edges"].get<uint32_t>() + 1) / 2);
+
+    // Version 1 exactly for one closed strip; the OBJ's groups, one per strip, otherwise.
+    if (parts) // closed quad pieces: version 1 files, one per piece, and no groups
+    {
+        CHECK_FALSE(fs::exists(strip));
+        for (const char* name : {"out.0.strip", "out.1.strip"})
+            CHECK(slurp(dir / name).rfind("hamstrip-strip 1\n", 0) == 0);
+        CHECK(slurp(obj).find("\ng ") == std::string::npos);
+    }
+    else
+    {
+        hamstrip::io::StripSetFile f;
+        std::string error;
+        REQUIRE(hamstrip::io::read_strip_set_file(strip, f, error));
+        CHECK(f.num_strips() == st["strips"].get<uint32_t>());
+        CHECK(f.num_triangles() == st["triangles"].get<uint32_t>());
+        const bool single_closed = f.num_strips() == 1 && f.strip_closed[0] == 1;
+        CHECK(f.version == (single_closed ? 1 : 2));
+        const std::string text = slurp(obj);
+        size_t groups = 0;
+        for (size_t at = text.find("\ng strip-"); at != std::string::npos;
+             at = text.find("\ng strip-", at + 1))
+            ++groups;
+        CHECK(groups == (single_closed ? 0 : f.num_strips()));
+        const hamstrip::io::ReadResult tris = hamstrip::io::read_mesh(obj);
+        INFO(tris.message);
+        REQUIRE(tris.ok);
+        CHECK(tris.mesh.num_faces() == f.num_triangles());
+    }
+    const Run v = run_cli("verify '" + mesh + "' '" + strip + "' " + extra, dir);
+    INFO(v.err);
+    CHECK(v.code == 0);
+    return j;
+}
+
+} // namespace
+
+TEST_CASE("cli strip (issue 16): an open box, a triangle face and two cubes are valid and verify",
+          "[cli][open]")
+{
+    TempDir dir;
+    SECTION("an open box: one boundary loop of 4 edges, bound 1")
+    {
+        const std::string in = (dir / "open.obj").string();
+        write_text(in, cube_verts + cube_quads.substr(0, cube_quads.size() - 10));
+        const nlohmann::json j = strip_and_verify(in, dir);
+        CHECK(j["strip"]["boundary_edges"] == 4);
+        CHECK(j["strip"]["half_boundary"] == 2);
+        CHECK(j["strip"]["lower_bound"] == 1);
+        CHECK(j["strip"]["strips"] == 1);
+        CHECK(j["strip"]["triangles"] == 10);
+        CHECK(j["mesh"]["faces"] == 5);
+    }
+    SECTION("a cube with one quad as two triangles")
+    {
+        const std::string in = (dir / "triangle.obj").string();
+        write_text(in, cube_verts + "f 1 4 3\nf 1 3 2\n" + cube_quads.substr(10));
+        const nlohmann::json j = strip_and_verify(in, dir);
+        CHECK(j["strip"]["boundary_edges"] == 0);
+        CHECK(j["strip"]["triangles"] == 12);
+        CHECK(j["strip"]["pass_through_faces"].get<uint32_t>() >= 2);
+    }
+    SECTION("two closed cubes: two strips, one per piece")
+    {
+        const std::string in =
+            (fs::path(HAMSTRIP_SOURCE_DIR) / "tests" / "data" / "bad" / "two_components.obj").string();
+        const nlohmann::json j = strip_and_verify(in, dir);
+        CHECK(j["strip"]["strips"] == 2);
+        CHECK(j["strip"]["lower_bound"] == 2);
+        // --components each keeps one version 1 strip per piece, and no OBJ groups.
+        strip_and_verify(in, dir, "--components each");
+    }
+    SECTION("a closed connected quad mesh keeps the paper's path: version 1, no groups, 1 of 1")
+    {
+        const std::string in = (dir / "cube.obj").string();
+        write_text(in, cube_verts + cube_quads);
+        const nlohmann::json j = strip_and_verify(in, dir);
+        CHECK(j["strip"]["strips"] == 1);
+        CHECK(j["strip"]["lower_bound"] == 1);
+        CHECK(j["strip"]["boundary_edges"] == 0);
+        CHECK(j["strip"]["pass_through_faces"] == 0);
+        CHECK(j.contains("diagonals"));
+        CHECK(slurp(dir / "out.obj").find("\ng ") == std::string::npos);
+    }
+    SECTION("non-manifold input keeps its one-line refusal")
+    {
+        const std::string in = (dir / "fin.obj").string(), strip = (dir / "fin.strip").string();
+        write_text(in, cube_verts + "v 2 0 0\nv 2 0 1\n" + cube_quads + "f 1 2 9 10\n");
+        const Run r = run_cli("strip '" + in + "' --strip '" + strip + "'", dir);
+        CHECK(r.code == 3);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find("non-manifold edge (0,1)") != std::string::npos);
+        CHECK_FALSE(fs::exists(strip));
+        // A non-manifold mesh with a triangle too: still refused, by the polygon mesh's check.
+        write_text(in, cube_verts + "v 2 0 0\nv 2 0 1\n" + cube_quads + "f 1 2 9\n" + "f 1 2 10\n");
+        const Run t = run_cli("strip '" + in + "' --strip '" + strip + "'", dir);
+        CHECK(t.code == 3);
+        CHECK(lines(t.err) == 1);
+        CHECK(t.err.find("fin.obj") != std::string::npos);
+        CHECK_FALSE(fs::exists(strip));
+    }
+}
+
+TEST_CASE("cli verify (issue 16): corrupted version 2 files are refused in one line", "[cli][open]")
+{
+    TempDir dir;
+    const std::string in =
+        (fs::path(HAMSTRIP_SOURCE_DIR) / "tests" / "data" / "bad" / "two_components.obj").string();
+    const std::string strip = (dir / "tc.strip").string(), bad = (dir / "bad.strip").string();
+    REQUIRE(run_cli("strip '" + in + "' --strip '" + strip + "'", dir).code == 0);
+    const std::string good = slurp(strip);
+    REQUIRE(good.rfind("hamstrip-strip 2\n", 0) == 0);
+    auto refused = [&](const std::string& text, int code, const std::string& mention)
+    {
+        write_text(bad, text);
+        const Run r = run_cli("verify '" + in + "' '" + bad + "'", dir);
+        INFO(r.err);
+        CHECK(r.code == code);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find("bad.strip") != std::string::npos);
+        CHECK(r.err.find(mention) != std::string::npos);
+    };
+    SECTION("a bad swaps character: malformed, exit 2, with the line")
+    {
+        std::string t = good;
+        const size_t at = t.find("\nswaps ") + 7;
+        REQUIRE(t[at] != '\n');
+        t[at] = 'x';
+        refused(t, 2, "line 7: ");
+    }
+    SECTION("a wrong triangle count: malformed, exit 2")
+    {
+        std::string t = good;
+        const size_t at = t.find("\ntriangles ") + 11;
+        t.insert(at, "1");
+        refused(t, 2, "line ");
+    }
+    SECTION("a triangle outside its face: exit 5, naming the strip's line")
+    {
+        std::string t = good;
+        const size_t at = t.find("\ngeneralized ") + 13;
+        const size_t end = t.find('\n', at);
+        std::istringstream in_line(t.substr(at, end - at));
+        std::vector<uint32_t> g;
+        for (uint32_t v; in_line >> v;)
+            g.push_back(v);
+        REQUIRE(g.size() >= 3);
+        g[2] = g[0] < 8 ? 8 : 0; // a vertex of the other cube
+        std::string line;
+        for (uint32_t v : g)
+            line += (line.empty() ? "" : " ") + std::to_string(v);
+        t.replace(at, end - at, line);
+        refused(t, 5, "line 6: strip 0");
+    }
+    SECTION("a swap bit flipped: exit 5")
+    {
+        std::string t = good;
+        const size_t at = t.find("\nswaps ") + 7 + 3;
+        REQUIRE(t[at] != '\n');
+        t[at] = t[at] == '0' ? '1' : '0';
+        refused(t, 5, "bad.strip: ");
+    }
+}
+
+TEST_CASE("cli strip (issue 16): every mesh of ../shared/models/boundary_or_mixed strips and verifies",
+          "[cli][open][shared]")
+{
+    TempDir dir;
+    const auto files = test::shared_models("boundary_or_mixed");
+    REQUIRE(files.size() >= 6);
+    for (const auto& path : files)
+    {
+        INFO(path.string());
+        const nlohmann::json j = strip_and_verify(path.string(), dir);
+        CHECK(j["strip"]["strips"].get<uint32_t>() >= 1);
+    }
 }

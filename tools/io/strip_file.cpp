@@ -116,6 +116,39 @@ class Parser
         return true;
     }
 
+    // A line "swaps BITS" of exactly `expected` 0/1 characters, appended to out as 0/1 values.
+    bool swaps_line(uint64_t expected, std::vector<uint8_t>& out, std::string& error)
+    {
+        Line l;
+        if (!next(l)) return fail(error, "file ends before the 'swaps' line");
+        if (l.keyword != "swaps")
+            return fail(error, "expected 'swaps', found '" + printable(l.keyword) + "'");
+        std::string_view bits = trim(l.rest);
+        if (bits.size() != expected)
+            return fail(error, "swaps has " + std::to_string(bits.size()) + " bits, expected " +
+                                   std::to_string(expected));
+        const size_t base = out.size();
+        out.resize(base + bits.size());
+        for (size_t i = 0; i < bits.size(); ++i)
+        {
+            if (bits[i] != '0' && bits[i] != '1')
+                return fail(error, "swap " + std::to_string(i + 1) + " is '" + printable(bits.substr(i, 1)) +
+                                       "', not 0 or 1");
+            out[base + i] = uint8_t(bits[i] - '0');
+        }
+        return true;
+    }
+
+    // The rest of the text holds only blank lines.
+    bool only_blank_after(std::string_view what, std::string& error)
+    {
+        Line l;
+        while (next(l))
+            if (!l.keyword.empty() || !trim(l.rest).empty())
+                return fail(error, "unexpected text after the '" + std::string(what) + "' line");
+        return true;
+    }
+
     static std::string_view trim(std::string_view s)
     {
         while (!s.empty() && is_blank(s.front()))
@@ -168,6 +201,24 @@ void emit_indices(TextWriter& w, std::string_view keyword, std::span<const uint3
     }
 }
 
+// A line "swaps s_1 s_2 ...": one string of 0/1 characters.
+void emit_swaps(TextWriter& w, std::span<const uint8_t> swaps)
+{
+    w.text("swaps ");
+    for (size_t i = 0; i < swaps.size(); i += TextWriter::max_room)
+    {
+        const size_t n = std::min(TextWriter::max_room, swaps.size() - i);
+        char* q = w.room(n);
+        for (size_t j = 0; j < n; ++j)
+        {
+            assert(swaps[i + j] <= 1);
+            q[j] = swaps[i + j] ? '1' : '0';
+        }
+        w.done(q + n);
+    }
+    w.text("\n");
+}
+
 bool emit_strip(TextWriter& w, const StripView& s)
 {
     assert(s.generalized.size() >= 3 && s.swaps.size() + 3 == s.generalized.size());
@@ -176,19 +227,36 @@ bool emit_strip(TextWriter& w, const StripView& s)
     p = put_uint(put_text(p, "\ntriangles "), s.generalized.size() - 2);
     w.done(put_text(p, s.closed ? "\nclosed 1\n" : "\nclosed 0\n"));
     emit_indices(w, "generalized", s.generalized);
-    w.text("\nswaps ");
-    for (size_t i = 0; i < s.swaps.size(); i += TextWriter::max_room)
-    {
-        const size_t n = std::min(TextWriter::max_room, s.swaps.size() - i);
-        char* q = w.room(n);
-        for (size_t j = 0; j < n; ++j)
-        {
-            assert(s.swaps[i + j] <= 1);
-            q[j] = s.swaps[i + j] ? '1' : '0';
-        }
-        w.done(q + n);
-    }
     w.text("\n");
+    emit_swaps(w, s.swaps);
+    emit_indices(w, "gl", s.gl);
+    w.text("\n");
+    return w.flush();
+}
+
+// Version 2: the header, then per strip its 'strip', 'generalized' and 'swaps' lines, then 'gl'.
+bool emit_strip_set(TextWriter& w, const StripSetView& s)
+{
+    const size_t n = s.strip_closed.size();
+    assert(n >= 1 && s.strip_first.size() == n + 1 && s.strip_first[0] == 0);
+    const size_t t = s.strip_first[n];
+    assert(s.generalized.size() == t + 2 * n && s.swaps.size() + n == t);
+    char* p = w.room(96);
+    p = put_uint(put_text(p, "hamstrip-strip 2\nvertices "), s.num_vertices);
+    p = put_uint(put_text(p, "\ntriangles "), t);
+    p = put_uint(put_text(p, "\nstrips "), n);
+    w.done(put_text(p, "\n"));
+    for (size_t k = 0; k < n; ++k)
+    {
+        const size_t first = s.strip_first[k], len = s.strip_first[k + 1] - first;
+        assert(len >= 1 && s.strip_closed[k] <= 1);
+        p = put_uint(put_text(w.room(64), "strip "), k);
+        p = put_uint(put_text(p, s.strip_closed[k] ? " closed " : " open "), len);
+        w.done(put_text(p, "\n"));
+        emit_indices(w, "generalized", s.generalized.subspan(first + 2 * k, len + 2));
+        w.text("\n");
+        emit_swaps(w, s.swaps.subspan(first - k, len - 1));
+    }
     emit_indices(w, "gl", s.gl);
     w.text("\n");
     return w.flush();
@@ -223,6 +291,23 @@ bool stream_strip_text(const TextSink& sink, const StripView& s)
     return emit_strip(w, s);
 }
 
+std::string strip_set_text(const StripSetView& s)
+{
+    std::string out;
+    const size_t bound = 96 + (1 + max_uint_chars) * (s.generalized.size() + s.gl.size()) + s.swaps.size() +
+                         s.strip_closed.size() * (48 + 2 * max_uint_chars) + 16;
+    const TextSink sink = detail::appending_to(out, bound);
+    TextWriter w(sink);
+    emit_strip_set(w, s);
+    return out;
+}
+
+bool stream_strip_set_text(const TextSink& sink, const StripSetView& s)
+{
+    TextWriter w(sink);
+    return emit_strip_set(w, s);
+}
+
 namespace
 {
 
@@ -245,32 +330,148 @@ bool parse_into(std::string_view text, StripFile& out, std::string& error)
     if (!p.number_line("closed", 1, closed, error)) return false;
     if (!p.index_line("generalized", int64_t(t + 2), v, out.generalized, error)) return false;
 
-    if (!p.next(l)) return p.fail(error, "file ends before the 'swaps' line");
-    if (l.keyword != "swaps")
-        return p.fail(error, "expected 'swaps', found '" + Parser::printable(l.keyword) + "'");
-    std::string_view bits = Parser::trim(l.rest);
-    if (bits.size() != t - 1)
-        return p.fail(error, "swaps has " + std::to_string(bits.size()) + " bits, expected " +
-                                 std::to_string(t - 1));
-    out.swaps.resize(bits.size());
-    for (size_t i = 0; i < bits.size(); ++i)
-    {
-        if (bits[i] != '0' && bits[i] != '1')
-            return p.fail(error, "swap " + std::to_string(i + 1) + " is '" +
-                                     Parser::printable(bits.substr(i, 1)) + "', not 0 or 1");
-        out.swaps[i] = uint8_t(bits[i] - '0');
-    }
+    if (!p.swaps_line(t - 1, out.swaps, error)) return false;
 
     if (!p.index_line("gl", -1, v, out.gl, error)) return false;
-    while (p.next(l))
-        if (!l.keyword.empty() || !Parser::trim(l.rest).empty())
-            return p.fail(error, "unexpected text after the 'gl' line");
+    if (!p.only_blank_after("gl", error)) return false;
     out.num_vertices = uint32_t(v);
     out.closed = closed == 1;
     return true;
 }
 
+// The version on the first line: 1, 2, or 0 (with error set) for anything else.
+int header_version(std::string_view text, std::string& error)
+{
+    Parser p(text);
+    Line l;
+    if (!p.next(l)) return p.fail(error, "empty file, expected 'hamstrip-strip 1' or 'hamstrip-strip 2'");
+    if (l.keyword != "hamstrip-strip")
+        return p.fail(error, "not a .strip file (expected 'hamstrip-strip 1' or 2, found '" +
+                                 Parser::printable(l.keyword) + "')");
+    const std::string_view v = Parser::trim(l.rest);
+    if (v == "1") return 1;
+    if (v == "2") return 2;
+    return p.fail(error,
+                  "unsupported .strip version '" + Parser::printable(v) + "' (this reader knows 1 and 2)");
+}
+
+// A line "strip K open|closed T_K" for strip `k`; at most `left` triangles remain to be declared.
+bool strip_line(Parser& p, uint64_t k, uint64_t left, bool& closed, uint64_t& len, std::string& error)
+{
+    Line l;
+    if (!p.next(l)) return p.fail(error, "file ends before the line of strip " + std::to_string(k));
+    if (l.keyword != "strip")
+        return p.fail(error, "expected 'strip " + std::to_string(k) + "', found '" +
+                                 Parser::printable(l.keyword) + "'");
+    // Three fields separated by blanks.
+    std::string_view f[3];
+    std::string_view rest = Parser::trim(l.rest);
+    for (int i = 0; i < 3; ++i)
+    {
+        size_t e = 0;
+        while (e < rest.size() && !is_blank(rest[e]))
+            ++e;
+        f[i] = rest.substr(0, e);
+        rest = Parser::trim(rest.substr(e));
+    }
+    auto number = [](std::string_view v, uint64_t& out)
+    {
+        auto [q, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+        return !v.empty() && q == v.data() + v.size() && ec == std::errc();
+    };
+    uint64_t index = 0;
+    if (!rest.empty() || f[2].empty())
+        return p.fail(error, "a strip line is 'strip K open|closed T_K', found 'strip " +
+                                 Parser::printable(Parser::trim(l.rest)) + "'");
+    if (!number(f[0], index) || index != k)
+        return p.fail(error, "strip number '" + Parser::printable(f[0]) + "', expected " + std::to_string(k));
+    if (f[1] != "open" && f[1] != "closed")
+        return p.fail(error, "strip " + std::to_string(k) + " is '" + Parser::printable(f[1]) +
+                                 "', not open or closed");
+    closed = f[1] == "closed";
+    if (!number(f[2], len) || len == 0)
+        return p.fail(error, "bad triangle count '" + Parser::printable(f[2]) + "' of strip " +
+                                 std::to_string(k) + " (a strip has at least one triangle)");
+    if (len > left)
+        return p.fail(error, "strip " + std::to_string(k) + " has " + std::to_string(len) +
+                                 " triangles, more than the " + std::to_string(left) +
+                                 " the 'triangles' line leaves");
+    return true;
+}
+
+bool parse_v2(std::string_view text, StripSetFile& out, std::string& error)
+{
+    Parser p(text);
+    Line l;
+    p.next(l); // the header, checked by header_version
+    uint64_t v = 0, t = 0, n = 0;
+    if (!p.number_line("vertices", 0xffffffffu, v, error)) return false;
+    if (!p.number_line("triangles", 0xfffffffdu, t, error)) return false;
+    if (t == 0) return p.fail(error, "a strip has at least one triangle");
+    if (!p.number_line("strips", t, n, error)) return false;
+    if (n == 0) return p.fail(error, "a version 2 file holds at least one strip");
+    // Every strip takes three lines of at least 8 characters: a count the text cannot hold is
+    // refused before anything is allocated for it.
+    if (n > text.size() / 24) return p.fail(error, "strips " + std::to_string(n) + " cannot fit in the file");
+    out.version = 2;
+    out.strip_first.assign(1, 0);
+    out.strip_first.reserve(n + 1);
+    out.strip_closed.reserve(n);
+    out.strip_line.reserve(n);
+    std::vector<uint32_t> gen;
+    uint64_t done = 0;
+    for (uint64_t k = 0; k < n; ++k)
+    {
+        bool closed = false;
+        uint64_t len = 0;
+        if (!strip_line(p, k, t - done - (n - 1 - k), closed, len, error)) return false;
+        out.strip_line.push_back(p.line() + 1);
+        if (!p.index_line("generalized", int64_t(len + 2), v, gen, error)) return false;
+        out.generalized.insert(out.generalized.end(), gen.begin(), gen.end());
+        if (!p.swaps_line(len - 1, out.swaps, error)) return false;
+        done += len;
+        out.strip_first.push_back(uint32_t(done));
+        out.strip_closed.push_back(closed ? 1 : 0);
+    }
+    if (done != t) // named on the 'triangles' line, which is always line 3
+    {
+        error = "line 3: the strips hold " + std::to_string(done) + " triangles, the 'triangles' line says " +
+                std::to_string(t);
+        return false;
+    }
+    if (!p.index_line("gl", -1, v, out.gl, error)) return false;
+    if (!p.only_blank_after("gl", error)) return false;
+    out.num_vertices = uint32_t(v);
+    return true;
+}
+
 } // namespace
+
+bool parse_strip_set(std::string_view text, StripSetFile& out, std::string& error)
+{
+    out = StripSetFile();
+    const int version = header_version(text, error);
+    if (version == 0) return false;
+    StripSetFile parsed;
+    if (version == 2)
+    {
+        if (!parse_v2(text, parsed, error)) return false;
+        out = std::move(parsed);
+        return true;
+    }
+    StripFile one;
+    if (!parse_strip(text, one, error)) return false;
+    parsed.version = 1;
+    parsed.num_vertices = one.num_vertices;
+    parsed.strip_first = {0, one.num_triangles()};
+    parsed.strip_closed = {uint8_t(one.closed ? 1 : 0)};
+    parsed.generalized = std::move(one.generalized);
+    parsed.swaps = std::move(one.swaps);
+    parsed.gl = std::move(one.gl);
+    parsed.strip_line = {5};
+    out = std::move(parsed);
+    return true;
+}
 
 bool parse_strip(std::string_view text, StripFile& out, std::string& error)
 {
@@ -284,7 +485,11 @@ bool parse_strip(std::string_view text, StripFile& out, std::string& error)
     return true;
 }
 
-bool read_strip_file(const std::string& path, StripFile& out, std::string& error)
+namespace
+{
+
+// The whole file as text; false with "PATH: problem" in error.
+bool slurp_file(const std::string& path, std::string& text, std::string& error)
 {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
@@ -300,7 +505,6 @@ bool read_strip_file(const std::string& path, StripFile& out, std::string& error
                                  : std::string("cannot open (") + std::strerror(errno) + ")");
         return false;
     }
-    std::string text;
     struct stat st
     {
     };
@@ -316,7 +520,28 @@ bool read_strip_file(const std::string& path, StripFile& out, std::string& error
         error = path + ": read error";
         return false;
     }
+    return true;
+}
+
+} // namespace
+
+bool read_strip_file(const std::string& path, StripFile& out, std::string& error)
+{
+    std::string text;
+    if (!slurp_file(path, text, error)) return false;
     if (!parse_strip(text, out, error))
+    {
+        error = path + ": " + error;
+        return false;
+    }
+    return true;
+}
+
+bool read_strip_set_file(const std::string& path, StripSetFile& out, std::string& error)
+{
+    std::string text;
+    if (!slurp_file(path, text, error)) return false;
+    if (!parse_strip_set(text, out, error))
     {
         error = path + ": " + error;
         return false;

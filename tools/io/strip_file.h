@@ -1,4 +1,5 @@
-// The public .strip text format: one generalized triangle strip, its swap bits and its GL form.
+// The public .strip text format: one generalized triangle strip (version 1) or several
+// (version 2), their swap bits and one GL form.
 //
 //   hamstrip-strip 1
 //   vertices V
@@ -11,6 +12,17 @@
 //
 // Decoding rule (hamstrip::decode_generalized): window (a,b) = (g0,g1); triangle t is
 // {a, b, g_{t+2}}; then the window becomes (a,c) if s_{t+1} is 1, else (b,c).
+// Version 2 (docs/formats.md), for several strips or one open strip:
+//
+//   hamstrip-strip 2
+//   vertices V
+//   triangles T                    the total over all strips
+//   strips N
+//   strip K open|closed T_K        then, per strip K = 0..N-1 in order, its own two lines:
+//   generalized ...                T_K + 2 indices
+//   swaps ...                      T_K - 1 characters, decoded exactly as in version 1
+//   gl j_0 ... j_{M-1}             one sequential strip for all N, joined with parity kept
+//
 // Lines end in "\n" ("\r\n" is accepted). Every index is < V. The parser checks the counts
 // against what is actually present before it allocates, so a huge T in a small file costs nothing.
 #pragma once
@@ -61,7 +73,52 @@ void append_strip_text(std::string& out, const StripView& strip);
 // The text in blocks of 256 KiB (into an AtomicFile, say). False as soon as the sink is.
 bool stream_strip_text(const TextSink& sink, const StripView& strip);
 
-// Parses .strip text. On failure returns false and sets error to "line N: problem".
+// Several strips, laid out as hamstrip::StripSet lays them out (open_strips.h): strip k has
+// triangles [strip_first[k], strip_first[k+1]), generalized indices from strip_first[k] + 2k
+// (T_k + 2 of them) and swap bits from strip_first[k] - k (T_k - 1), so a StripSet is viewed
+// without copying: StripSetView{s.num_vertices, s.strip_first, s.strip_closed, s.generalized,
+// s.swaps, s.gl}.
+struct StripSetView
+{
+    uint32_t num_vertices = 0;
+    std::span<const uint32_t> strip_first; // N + 1 triangle offsets, strip_first[0] = 0
+    std::span<const uint8_t> strip_closed; // N values, each 0 or 1
+    std::span<const uint32_t> generalized; // T + 2N
+    std::span<const uint8_t> swaps;        // T - N values, each 0 or 1
+    std::span<const uint32_t> gl;          // M
+};
+
+// A parsed .strip file of either version (a version 1 file is one strip).
+struct StripSetFile
+{
+    int version = 2;
+    uint32_t num_vertices = 0;
+    std::vector<uint32_t> strip_first{0};
+    std::vector<uint8_t> strip_closed;
+    std::vector<uint32_t> generalized;
+    std::vector<uint8_t> swaps;
+    std::vector<uint32_t> gl;
+    std::vector<uint64_t> strip_line; // N: the line number of each strip's 'generalized' line
+
+    uint32_t num_strips() const { return uint32_t(strip_closed.size()); }
+    uint32_t num_triangles() const { return strip_first.back(); }
+    bool operator==(const StripSetFile&) const = default;
+    StripSetView view() const { return {num_vertices, strip_first, strip_closed, generalized, swaps, gl}; }
+};
+
+// Version 2 text. Preconditions (asserted): N >= 1, every strip has a triangle, the array sizes
+// as above, every swap and closed flag 0 or 1. Same numbers and blocks as version 1.
+std::string strip_set_text(const StripSetView& strips);
+bool stream_strip_set_text(const TextSink& sink, const StripSetView& strips);
+
+// Parses .strip text of version 1 or 2 (version 1 as one strip). Checks, beyond the layout,
+// that the strips are numbered 0..N-1 and that their T_K add up to T. On failure returns false
+// and sets error to "line N: problem".
+bool parse_strip_set(std::string_view text, StripSetFile& out, std::string& error);
+// Reads and parses a .strip file of either version; error "PATH: line N: problem".
+bool read_strip_set_file(const std::string& path, StripSetFile& out, std::string& error);
+
+// Parses .strip text (version 1 only). On failure returns false and sets error to "line N: problem".
 bool parse_strip(std::string_view text, StripFile& out, std::string& error);
 
 // Reads and parses a .strip file. On failure error is "PATH: problem" (with "line N: " for
