@@ -158,8 +158,10 @@ int run_subdiv(const SubdivOptions& o)
         subdiv::StripLevel& l = h.level();
         const PolyMesh& m = l.mesh;
         if (!o.out_dir.empty())
-            log.write(file_name(o.out_dir, l.level, nullptr, ".obj"),
-                      io::obj_text(m.positions, m.face_sizes, m.indices), o.input);
+            log.stream(file_name(o.out_dir, l.level, nullptr, ".obj"), o.input,
+                       [&](const io::TextSink& sink) {
+                           return io::stream_obj_text(sink, {m.positions, m.face_sizes, m.indices});
+                       });
         if (l.strips.empty() && o.json)
             levels.push_back({{"level", l.level},
                               {"faces", m.num_faces()},
@@ -177,10 +179,19 @@ int run_subdiv(const SubdivOptions& o)
             const char* tag = tagged ? fine_strategy_name(s.strategy) : nullptr;
             if (!o.out_dir.empty())
             {
-                log.write(file_name(o.out_dir, l.level, tag, ".tris.obj"),
-                          io::obj_text(m.positions, {}, s.strip.triangles, 3), o.input);
-                log.write(file_name(o.out_dir, l.level, tag, ".strip"),
-                          io::format_strip(to_strip_file(s.strip)), o.input);
+                // Streamed in blocks: a level's text is never held whole (issue 18).
+                log.stream(file_name(o.out_dir, l.level, tag, ".tris.obj"), o.input,
+                           [&](const io::TextSink& sink) {
+                               return io::stream_obj_text(sink, {m.positions, {}, s.strip.triangles, 3});
+                           });
+                log.stream(file_name(o.out_dir, l.level, tag, ".strip"), o.input,
+                           [&](const io::TextSink& sink)
+                           {
+                               const Strip& t = s.strip;
+                               return io::stream_strip_text(
+                                   sink,
+                                   io::StripView{t.num_vertices, t.closed, t.generalized, t.swaps, t.gl});
+                           });
             }
             nlohmann::json j = level_json(l, s);
             j["time_ms"] = level_times(l, &s);

@@ -185,6 +185,19 @@ void OutputSet::write(const std::string& path, const std::string& content, const
     commit_file(file);
 }
 
+void OutputSet::stream(const std::string& path, const std::string& input,
+                       const std::function<bool(const io::TextSink&)>& produce)
+{
+    std::string error;
+    const std::string inputs[1] = {input};
+    const std::span<const std::string> in = input.empty() ? std::span<const std::string>() : inputs;
+    io::AtomicFile file;
+    if (!file.open(path, error, in)) throw Error(exit_output, error);
+    const io::TextSink sink = [&](std::string_view block) { return file.write(block, error); };
+    if (!produce(sink)) throw Error(exit_output, error.empty() ? path + ": formatting failed" : error);
+    commit_file(file);
+}
+
 void OutputSet::commit_file(io::AtomicFile& file)
 {
     const std::string path = file.path();

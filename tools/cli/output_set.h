@@ -9,6 +9,9 @@
 // inside another hands its files to the outer one, so they are kept only once the whole run is.
 #pragma once
 
+#include <io/text_buffer.h>
+
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +34,11 @@ class OutputSet
     // Writes content to path atomically and records it; refuses to overwrite `input`. Throws
     // Error(exit_output) with write_output's one-line messages.
     void write(const std::string& path, const std::string& content, const std::string& input);
+    // Writes path atomically from a producer that formats into the sink block by block (e.g.
+    // io::stream_obj_text), so no whole text is built in memory; records it as write() does.
+    // Throws as write, also when the producer stops early (the sink's error).
+    void stream(const std::string& path, const std::string& input,
+                const std::function<bool(const io::TextSink&)>& produce);
     // For streamed files: commits a file the caller opened and wrote, and records it, as one step
     // for the signal handler (the file is never named without being recorded). Throws as write.
     void commit_file(io::AtomicFile& file);
