@@ -51,10 +51,14 @@ int hierarchy_exit(subdiv::HierarchyError e)
 {
     switch (e)
     {
-    case subdiv::HierarchyError::invalid_cage: return exit_topology;
-    case subdiv::HierarchyError::too_large: return exit_too_large;
-    case subdiv::HierarchyError::bad_options: return exit_usage;
-    default: return exit_internal;
+    case subdiv::HierarchyError::invalid_cage:
+        return exit_topology;
+    case subdiv::HierarchyError::too_large:
+        return exit_too_large;
+    case subdiv::HierarchyError::bad_options:
+        return exit_usage;
+    default:
+        return exit_internal;
     }
 }
 
@@ -75,7 +79,8 @@ std::vector<PolyMesh> apply_components(const PolyMesh& mesh, const InputPolicy& 
         PolyMesh& p = parts[component[f]];
         const uint32_t size = mesh.face_sizes[f];
         p.face_sizes.push_back(size);
-        p.indices.insert(p.indices.end(), mesh.indices.begin() + long(o), mesh.indices.begin() + long(o + size));
+        p.indices.insert(p.indices.end(), mesh.indices.begin() + long(o),
+                         mesh.indices.begin() + long(o + size));
         o += size;
     }
     for (PolyMesh& p : parts)
@@ -87,7 +92,8 @@ std::string part_path(const std::string& path, size_t k, size_t n)
 {
     if (n <= 1) return path;
     const std::filesystem::path p(path);
-    return (p.parent_path() / (p.stem().string() + "." + std::to_string(k) + p.extension().string())).string();
+    return (p.parent_path() / (p.stem().string() + "." + std::to_string(k) + p.extension().string()))
+        .string();
 }
 
 void write_output(const std::string& path, const std::string& content, const std::string& input)
@@ -96,6 +102,15 @@ void write_output(const std::string& path, const std::string& content, const std
     if (OutputSet* set = OutputSet::innermost()) return set->write(path, content, input);
     OutputSet single; // outside any set (not the CLI's own path): one file, kept at once
     single.write(path, content, input);
+    single.commit();
+}
+
+void stream_output(const std::string& path, const std::string& input,
+                   const std::function<bool(const io::TextSink&)>& produce)
+{
+    if (OutputSet* set = OutputSet::innermost()) return set->stream(path, input, produce);
+    OutputSet single;
+    single.stream(path, input, produce);
     single.commit();
 }
 

@@ -6,7 +6,10 @@
 #include <hamstrip/poly_mesh.h>
 #include <hamstrip/strip_hierarchy.h>
 
+#include <io/text_buffer.h>
+
 #include <chrono>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -17,13 +20,13 @@ namespace hamstrip::cli
 enum Exit : int
 {
     exit_ok = 0,
-    exit_usage = 1,      // bad command line
-    exit_input = 2,      // input file missing, unreadable or malformed
-    exit_topology = 3,   // the mesh is readable but its topology is unsupported
-    exit_output = 4,     // an output file could not be written
-    exit_invalid = 5,    // verify: the strip is not a valid single cover
-    exit_internal = 6,   // a bug: an invariant failed
-    exit_too_large = 7,  // the job would exceed --max-faces
+    exit_usage = 1,     // bad command line
+    exit_input = 2,     // input file missing, unreadable or malformed
+    exit_topology = 3,  // the mesh is readable but its topology is unsupported
+    exit_output = 4,    // an output file could not be written
+    exit_invalid = 5,   // verify: the strip is not a valid single cover
+    exit_internal = 6,  // a bug: an invariant failed
+    exit_too_large = 7, // the job would exceed --max-faces
 };
 
 // Thrown by commands; main prints "hamstrip: error: <message>" and exits with `code`.
@@ -35,7 +38,7 @@ struct Error : std::runtime_error
 
 class Timer
 {
-public:
+  public:
     Timer() : start_(std::chrono::steady_clock::now()) {}
     double ms() const
     {
@@ -49,7 +52,7 @@ public:
         return r;
     }
 
-private:
+  private:
     std::chrono::steady_clock::time_point start_;
 };
 
@@ -85,5 +88,10 @@ std::string part_path(const std::string& path, size_t k, size_t n);
 
 // Writes `content` atomically; throws Error(exit_output). Refuses to overwrite `input`.
 void write_output(const std::string& path, const std::string& content, const std::string& input);
+
+// The same for a text formatted block by block into the sink (io::stream_obj_text, say), so that
+// no whole text is built in memory. Throws Error(exit_output).
+void stream_output(const std::string& path, const std::string& input,
+                   const std::function<bool(const io::TextSink&)>& produce);
 
 } // namespace hamstrip::cli

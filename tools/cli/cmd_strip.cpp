@@ -130,7 +130,8 @@ int run_strip(const StripOptions& o)
         all_single_closed = all_single_closed && r.single_closed();
     if (!o.gltf.path.empty())
     {
-        if (results.size() != 1) throw Error(exit_usage, "--gltf writes one strip: not with several components");
+        if (results.size() != 1)
+            throw Error(exit_usage, "--gltf writes one strip: not with several components");
         if (results[0].open)
             throw Error(exit_usage,
                         "--gltf writes one closed quad-mesh strip: not yet for meshes with boundary, "
@@ -149,13 +150,20 @@ int run_strip(const StripOptions& o)
     {
         if (all_single_closed)
         {
-            std::vector<uint32_t> all_triangles;
-            for (const PartResult& r : results)
-            {
-                const std::vector<uint32_t>& t3 = r.open ? r.strips.triangles : r.strip.triangles;
-                all_triangles.insert(all_triangles.end(), t3.begin(), t3.end());
-            }
-            write_output(o.obj_out, io::obj_text(poly.positions, {}, all_triangles, 3), o.input);
+            // Streamed in blocks from the strips' own arrays: no copy of the triangles and no
+            // whole text in memory (issue 18).
+            stream_output(
+                o.obj_out, o.input,
+                [&](const io::TextSink& sink)
+                {
+                    if (!io::stream_obj_text(sink, io::ObjContent{poly.positions, {}, {}, 3})) return false;
+                    for (const PartResult& r : results)
+                        if (!io::stream_obj_text(
+                                sink,
+                                io::ObjContent{{}, {}, r.open ? r.strips.triangles : r.strip.triangles, 3}))
+                            return false;
+                    return true;
+                });
         }
         else
         {
@@ -180,15 +188,25 @@ int run_strip(const StripOptions& o)
         {
             const PartResult& r = results[k];
             const StripSet& ss = r.strips;
-            std::string text;
+            const std::string path = part_path(o.strip_out, k, results.size());
             if (!r.open)
-                text = io::format_strip(to_strip_file(r.strip));
-            else if (r.single_closed())
+            {
+                stream_output(path, o.input,
+                              [&](const io::TextSink& sink)
+                              {
+                                  const Strip& st = r.strip;
+                                  return io::stream_strip_text(
+                                      sink, {st.num_vertices, st.closed, st.generalized, st.swaps, st.gl});
+                              });
+                continue;
+            }
+            std::string text;
+            if (r.single_closed())
                 text = io::strip_text({ss.num_vertices, true, ss.generalized, ss.swaps, ss.gl});
             else
                 text = io::strip_set_text(
                     {ss.num_vertices, ss.strip_first, ss.strip_closed, ss.generalized, ss.swaps, ss.gl});
-            write_output(part_path(o.strip_out, k, results.size()), text, o.input);
+            write_output(path, text, o.input);
         }
     t.write = stage.lap();
     t.total = total.ms();
@@ -281,7 +299,8 @@ int run_strip(const StripOptions& o)
         {
             joined.triangle_ids.insert(joined.triangle_ids.end(), r.strip.triangle_ids.begin(),
                                        r.strip.triangle_ids.end());
-            joined.triangles.insert(joined.triangles.end(), r.strip.triangles.begin(), r.strip.triangles.end());
+            joined.triangles.insert(joined.triangles.end(), r.strip.triangles.begin(),
+                                    r.strip.triangles.end());
             joined.swaps.insert(joined.swaps.end(), r.strip.swaps.begin(), r.strip.swaps.end());
             joined.gl.insert(joined.gl.end(), r.strip.gl.begin(), r.strip.gl.end());
             split.cycles_before_join += r.chosen.split.cycles_before_join;
@@ -312,9 +331,10 @@ int run_strip(const StripOptions& o)
         {
             j["parts"] = nlohmann::json::array();
             for (const PartResult& r : results)
-                j["parts"].push_back({{"mesh", mesh_json(r.report)},
-                                      {"diagonals", diagonals_json(r.chosen)},
-                                      {"strip", strip_json(summarize(r.strip, r.chosen.split, r.chosen.name))}});
+                j["parts"].push_back(
+                    {{"mesh", mesh_json(r.report)},
+                     {"diagonals", diagonals_json(r.chosen)},
+                     {"strip", strip_json(summarize(r.strip, r.chosen.split, r.chosen.name))}});
         }
         std::printf("%s\n", j.dump(2).c_str());
     }
@@ -336,7 +356,8 @@ void register_strip(CLI::App& app)
          "input", o->input,
          "manifold polygon mesh (OBJ, OFF, PLY, STL, OM); closed connected quads get one closed strip")
         ->required();
-    c->add_option("-o,--output", o->obj_out, "write the input's vertices and the triangles in strip order (OBJ)");
+    c->add_option("-o,--output", o->obj_out,
+                  "write the input's vertices and the triangles in strip order (OBJ)");
     c->add_option("--strip", o->strip_out, "write the strip in the .strip format (docs/formats.md)");
     c->add_option("--strategy", o->strategy, "diagonal strategy (docs/strategies.md); default runs bands")
         ->capture_default_str()
