@@ -5,6 +5,7 @@
 // in a face, and never checks again. Orientation is not required (paper, sec. 2.2): twins may
 // run in the same direction, as on a Klein bottle.
 #include "hamstrip/hamstrip.h"
+#include "mesh/face_checks.h"
 #include "mesh/quad_edge_match.h"
 #include "split/union_find.h"
 #include "support/huge_pages.h"
@@ -93,55 +94,7 @@ Diagnostic check_faces(uint32_t num_vertices, std::span<const uint32_t> face_siz
         d.value = uint32_t(std::min<size_t>(indices.size(), invalid_index));
         return d;
     }
-    size_t offset = 0;
-    for (size_t f = 0; f < face_sizes.size(); ++f)
-    {
-        const uint32_t n = face_sizes[f];
-        if (quads_only && n != 4)
-        {
-            Diagnostic d = make(Status::not_quad);
-            d.face = uint32_t(f);
-            d.value = n;
-            return d;
-        }
-        if (n < 3 || offset + n > indices.size())
-        {
-            Diagnostic d = make(n < 3 ? Status::degenerate_face : Status::index_out_of_range);
-            d.face = uint32_t(f);
-            d.value = n < 3 ? n : num_vertices;
-            return d;
-        }
-        const uint32_t* v = indices.data() + offset;
-        for (uint32_t i = 0; i < n; ++i)
-            if (v[i] >= num_vertices)
-            {
-                Diagnostic d = make(Status::index_out_of_range);
-                d.face = uint32_t(f);
-                d.vertex = v[i];
-                d.value = num_vertices;
-                return d;
-            }
-        // Faces are small; a quadratic scan beats any set for n <= 8 and stays exact for n-gons.
-        for (uint32_t i = 0; i < n; ++i)
-            for (uint32_t j = i + 1; j < n; ++j)
-                if (v[i] == v[j])
-                {
-                    Diagnostic d = make(Status::degenerate_face);
-                    d.face = uint32_t(f);
-                    d.vertex = v[i];
-                    d.value = n;
-                    return d;
-                }
-        offset += n;
-    }
-    if (offset != indices.size())
-    {
-        Diagnostic d = make(Status::index_out_of_range);
-        d.face = uint32_t(face_sizes.size());
-        d.value = num_vertices;
-        return d;
-    }
-    return {};
+    return detail::check_face_list(num_vertices, face_sizes, indices, quads_only);
 }
 
 // check_faces for an all-quad array: the same answers, without per-face size bookkeeping.
@@ -475,6 +428,66 @@ Diagnostic check_topology(uint32_t num_vertices, const Layout& m, std::vector<ui
 }
 
 } // namespace
+
+namespace detail
+{
+
+Diagnostic check_face_list(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
+                           std::span<const uint32_t> indices, bool quads_only)
+{
+    size_t offset = 0;
+    for (size_t f = 0; f < face_sizes.size(); ++f)
+    {
+        const uint32_t n = face_sizes[f];
+        if (quads_only && n != 4)
+        {
+            Diagnostic d = make(Status::not_quad);
+            d.face = uint32_t(f);
+            d.value = n;
+            return d;
+        }
+        if (n < 3 || offset + n > indices.size())
+        {
+            Diagnostic d = make(n < 3 ? Status::degenerate_face : Status::index_out_of_range);
+            d.face = uint32_t(f);
+            d.value = n < 3 ? n : num_vertices;
+            return d;
+        }
+        const uint32_t* v = indices.data() + offset;
+        for (uint32_t i = 0; i < n; ++i)
+            if (v[i] >= num_vertices)
+            {
+                Diagnostic d = make(Status::index_out_of_range);
+                d.face = uint32_t(f);
+                d.vertex = v[i];
+                d.value = num_vertices;
+                return d;
+            }
+        // Faces are small; a quadratic scan beats any set for n <= 8 and stays exact for n-gons.
+        for (uint32_t i = 0; i < n; ++i)
+            for (uint32_t j = i + 1; j < n; ++j)
+                if (v[i] == v[j])
+                {
+                    Diagnostic d = make(Status::degenerate_face);
+                    d.face = uint32_t(f);
+                    d.vertex = v[i];
+                    d.value = n;
+                    return d;
+                }
+        offset += n;
+    }
+    if (offset != indices.size())
+    {
+        Diagnostic d = make(Status::index_out_of_range);
+        d.face = uint32_t(face_sizes.size());
+        d.value = num_vertices;
+        return d;
+    }
+    return {};
+}
+
+
+} // namespace detail
 
 Diagnostic validate_polygon_mesh(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
                                  std::span<const uint32_t> indices)

@@ -4,6 +4,7 @@
 // The checks follow build_quad_mesh's (connectivity.cpp) in kind and order, less the two that a
 // mesh with boundary passes: boundary_edge and disconnected (the paper's sec. 2.2 restriction).
 #include "hamstrip/open_strips.h"
+#include "mesh/face_checks.h"
 #include "split/union_find.h"
 #include "support/huge_pages.h"
 
@@ -22,7 +23,8 @@ Diagnostic make(Status s)
     return d;
 }
 
-// Face sizes, index range and repeated vertices, in face order; fills `first`.
+// Face sizes, index range and repeated vertices, in face order (build_quad_mesh's own checks,
+// face_checks.h); fills `first`, the offset of each face's corners.
 Diagnostic check_faces(uint32_t num_vertices, std::span<const uint32_t> face_sizes,
                        std::span<const uint32_t> indices, std::vector<uint32_t>& first)
 {
@@ -33,49 +35,10 @@ Diagnostic check_faces(uint32_t num_vertices, std::span<const uint32_t> face_siz
         d.value = uint32_t(std::min<size_t>(indices.size(), invalid_index));
         return d;
     }
+    if (Diagnostic d = detail::check_face_list(num_vertices, face_sizes, indices, false); !d.ok()) return d;
     detail::assign_huge(first, face_sizes.size() + 1, 0u);
-    size_t offset = 0;
     for (size_t f = 0; f < face_sizes.size(); ++f)
-    {
-        const uint32_t n = face_sizes[f];
-        if (n < 3 || offset + n > indices.size())
-        {
-            Diagnostic d = make(n < 3 ? Status::degenerate_face : Status::index_out_of_range);
-            d.face = uint32_t(f);
-            d.value = n < 3 ? n : num_vertices;
-            return d;
-        }
-        const uint32_t* v = indices.data() + offset;
-        for (uint32_t i = 0; i < n; ++i)
-            if (v[i] >= num_vertices)
-            {
-                Diagnostic d = make(Status::index_out_of_range);
-                d.face = uint32_t(f);
-                d.vertex = v[i];
-                d.value = num_vertices;
-                return d;
-            }
-        // Faces are small: a quadratic scan is exact and beats a set for the usual sizes.
-        for (uint32_t i = 0; i < n; ++i)
-            for (uint32_t j = i + 1; j < n; ++j)
-                if (v[i] == v[j])
-                {
-                    Diagnostic d = make(Status::degenerate_face);
-                    d.face = uint32_t(f);
-                    d.vertex = v[i];
-                    d.value = n;
-                    return d;
-                }
-        offset += n;
-        first[f + 1] = uint32_t(offset);
-    }
-    if (offset != indices.size())
-    {
-        Diagnostic d = make(Status::index_out_of_range);
-        d.face = uint32_t(face_sizes.size());
-        d.value = num_vertices;
-        return d;
-    }
+        first[f + 1] = first[f] + face_sizes[f];
     return {};
 }
 
